@@ -446,7 +446,7 @@ int sim_lockstep_init(struct sim_lockstep *ls, const struct sim_lockstep_config 
     if (ls->subscription == NULL) {
       snprintf(err, err_len, "cannot subscribe to the simulator's inbound channels");
       snprintf(ls->error, sizeof ls->error, "%s", err);
-      return -1;
+      return -2;
     }
   }
   return 0;

@@ -181,8 +181,9 @@ void sim_lockstep_default_config(struct sim_lockstep_config *cfg);
 /**
  * Checks the configuration, initialises every aircraft (trimmed at its airspeed; an airspeed
  * with no trim is an error) and subscribes to the inbound channels on lcm. lcm may be NULL
- * for use without LCM (sim_lockstep_set_commands() + sim_lockstep_advance()). Returns 0, or
- * -1 with a one-line reason in err (and in ls->error).
+ * for use without LCM (sim_lockstep_set_commands() + sim_lockstep_advance()). Returns 0; -1
+ * for a bad configuration (or an airspeed with no trim); -2 when LCM refuses the
+ * subscription; either with a one-line reason in err (and in ls->error).
  */
 int sim_lockstep_init(struct sim_lockstep *ls, const struct sim_lockstep_config *cfg,
                       lcm_t *lcm, char *err, size_t err_len);

@@ -381,10 +381,11 @@ int main(int argc, char **argv)
       return SIM_EXIT_LCM;
     }
   }
-  if (sim_lockstep_init(&ls, &opt.cfg, lcm, err, sizeof err) != 0) {
+  const int init = sim_lockstep_init(&ls, &opt.cfg, lcm, err, sizeof err);
+  if (init != 0) {
     fprintf(stderr, "%s: %s\n", SIM_WHO, err);
     lcm_destroy(lcm);
-    return SIM_EXIT_USAGE;
+    return init == -2 ? SIM_EXIT_LCM : SIM_EXIT_USAGE;
   }
   double wall0 = sim_clock_s(CLOCK_MONOTONIC), cpu0 = sim_clock_s(CLOCK_PROCESS_CPUTIME_ID);
   enum sim_lockstep_status s;

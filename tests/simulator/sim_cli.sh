@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # gvf_sim's command line: --help, every bad argument refused with a clear message and exit
-# status 2, a bad airframe 3, an autopilot that never answers 4 (in bounded time), a run
-# with the in-process trivial autopilot 0 with its summary. Run from the repository root.
+# status 2, a bad airframe 3, a refused LCM subscription 1, an autopilot that never answers 4
+# (in bounded time), a run with the in-process trivial autopilot 0 with its summary. Run from
+# the repository root.
 set -u
 sim=build/bin/gvf_sim
 tmp=$(mktemp -d)
@@ -67,6 +68,18 @@ expect 3 'bad airframe: .*broken.xml' -a "$tmp/broken.xml" "${m[@]}"
 sed 's/name="MASS" value="2.0"/name="MASS" value="heavy"/' conf/airframes/microjet_like.xml \
   >"$tmp/bad_mass.xml"
 expect 3 'bad_mass.xml:[0-9]+:.*MASS' -a "$tmp/bad_mass.xml" "${m[@]}"
+
+# LCM refusing the subscription (an LD_PRELOAD'ed lcm_subscribe that fails) is an LCM error, 1
+printf '#include <stddef.h>\nvoid *lcm_subscribe(void *l, const char *c, void *h, void *u)\n%s\n' \
+  '{ (void)l; (void)c; (void)h; (void)u; return NULL; }' >"$tmp/no_subscribe.c"
+if ${CC:-cc} -shared -fPIC -o "$tmp/no_subscribe.so" "$tmp/no_subscribe.c"; then
+  LD_PRELOAD="$tmp/no_subscribe.so" "$sim" "${m[@]}" -d 1 >"$tmp/out" 2>&1
+  rc=$?
+  [ "$rc" -eq 1 ] || fail "a refused LCM subscription gave exit status $rc, expected 1"
+  grep -q 'cannot subscribe' "$tmp/out" || fail "no reason for the refused subscription: $(cat "$tmp/out")"
+else
+  fail "cannot build the lcm_subscribe shim"
+fi
 
 # nobody answers on memq: bounded wait, exit 4, says what is missing
 start=$(date +%s%N)
