@@ -215,3 +215,24 @@ TEST(Law, RefusesVerticalOrNonFiniteField)
   EXPECT_EQ(gvf_fixedwing_law(&f, &in, &g, &out), GVF_LAW_INVALID);
   EXPECT_FLOAT_EQ(out.roll, 0.123f);
 }
+
+/* Far from an unbounded path P-GVF's chi_w grows with ||f'|| ||phi||: a field whose physical part
+ * points east while chi_w is 10^5 times larger still defines a course (east); only a physical
+ * part within 1e-3 of vertical does not. */
+TEST(Law, CourseIsJudgedOnThePhysicalPartOfTheField)
+{
+  gvf_field f = {};
+  f.chi[0] = 1.0f;
+  f.chi[3] = -1e5f;
+  gvf_law_input in = { { 18, 0, 0 }, 18.0f, 1.57079633f, 0.0f, 0.0f, 0.0f };
+  gvf_law_gains g = default_gains();
+  gvf_law_output out = {};
+  EXPECT_FALSE(gvf_law_field_is_vertical(f.chi));
+  ASSERT_EQ(gvf_fixedwing_law(&f, &in, &g, &out), GVF_LAW_OK);
+  EXPECT_NEAR(out.course_error, 0.0, 1e-5) << "flying east along an east field";
+  f.chi[2] = 999.0f;
+  EXPECT_FALSE(gvf_law_field_is_vertical(f.chi)) << "horizontal part just above 1e-3 of chi_p";
+  f.chi[2] = 1001.0f;
+  EXPECT_TRUE(gvf_law_field_is_vertical(f.chi));
+  EXPECT_EQ(gvf_fixedwing_law(&f, &in, &g, &out), GVF_LAW_FIELD_VERTICAL);
+}

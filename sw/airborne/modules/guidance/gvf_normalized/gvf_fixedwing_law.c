@@ -7,7 +7,11 @@
 #include <math.h>
 
 #define GVF_LAW_PI 3.14159265358979323846f
-/* The horizontal field must be at least this fraction of the whole field to define a course. */
+/* The horizontal field must be at least this fraction of the physical field chi_p to define a
+ * course. Not of the whole X: chi_w says how fast the guiding point moves, not where the aircraft
+ * goes, and for P-GVF it grows with ||f'||, so on an unbounded path it would declare a well
+ * defined course vertical and freeze w far from the path (seen at 8-31 km on the drifting
+ * ellipse), hiding the divergence that SPEC §6 expects of P-GVF. */
 #define GVF_LAW_MIN_HORIZONTAL_FRACTION 1e-3f
 
 /* Closed form (no loop) so any finite angle wraps in bounded time. */
@@ -52,8 +56,8 @@ static float clampf(float x, float bound, bool *saturated)
 bool gvf_law_field_is_vertical(const float chi[4])
 {
   float h2 = chi[0] * chi[0] + chi[1] * chi[1];
-  float n2 = h2 + chi[2] * chi[2] + chi[3] * chi[3];
-  return !(h2 > GVF_LAW_MIN_HORIZONTAL_FRACTION * GVF_LAW_MIN_HORIZONTAL_FRACTION * n2);
+  float p2 = h2 + chi[2] * chi[2];
+  return !(h2 > GVF_LAW_MIN_HORIZONTAL_FRACTION * GVF_LAW_MIN_HORIZONTAL_FRACTION * p2);
 }
 
 enum gvf_law_status gvf_fixedwing_law(const struct gvf_field *field, const struct gvf_law_input *in,

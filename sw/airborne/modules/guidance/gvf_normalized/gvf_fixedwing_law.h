@@ -51,7 +51,8 @@ struct gvf_law_output {
   bool climb_saturated;
 };
 
-/** True when the horizontal part of X is too small (relative to ||X||) to define a course;
+/** True when the horizontal part of X is too small (relative to ||chi_p||, the physical part)
+ *  to define a course;
  *  the P-GVF time scaling V_g / ||chi_p,xy|| is then undefined as well. */
 bool gvf_law_field_is_vertical(const float chi[4]);
 
