@@ -135,10 +135,26 @@ def plot_w(series, title, path, dpi):
     ax_w.set_title(f"{title}: virtual coordinate")
     for a in (ax_w, ax_wd):
         a.grid(True, alpha=0.3)
+    for a, key in ((ax_w, "w"), (ax_wd, "w_dot")):
+        if spans_decades(series, key):
+            # A runaway guiding point (P-GVF on an unbounded path reaches 1e18) would flatten
+            # every other curve on a linear axis: symmetric log, linear within +-1.
+            a.set_yscale("symlog", linthresh=1.0)
     ax_w.legend(fontsize=8, ncol=2)
     fig.tight_layout()
     fig.savefig(path, dpi=dpi)
     plt.close(fig)
+
+
+def spans_decades(series, key, decades=4.0):
+    """True when the finite |values| of `key` reach above 10**decades."""
+    peak = 0.0
+    for s in series.values():
+        v = np.abs(np.asarray(s[key], dtype=float))
+        v = v[np.isfinite(v)]
+        if v.size:
+            peak = max(peak, float(v.max()))
+    return peak > 10.0 ** decades
 
 
 def main(argv=None):
