@@ -1,7 +1,7 @@
 /**
  * @file tests/guidance/test_module.cpp
  * @brief The gvf_normalized module layer: defaults, setpoint output and modes, reset semantics,
- *        N-GVF invariants in closed loop (SPEC §3), direction reversal.
+ *        N-GVF invariants in closed loop (SPEC §3), direction reversal, P-GVF step stability.
  */
 #include "module_fixture.h"
 
@@ -287,4 +287,70 @@ TEST_F(ModuleTest, TurnSideHoldsWhenTheCourseWigglesAroundTheReversal)
     last_roll = h_ctl_roll_setpoint;
   }
   EXPECT_EQ(sign_changes, 0);
+}
+
+/* Why P-GVF loses the drifting ellipse (EXPERIMENTS.md): with the aircraft held still, the
+ * explicit virtual step w += dt V_g chi_w / ||chi_p,xy|| (SPEC §2) linearises around its rest
+ * point to w_err *= 1 - G, G = V_g dt k |beta| ||f'|| / L, since d chi_w / dw = -L^2 beta^2 k
+ * ||f'||^2 near the path and ||chi_p,xy|| = L^3 |beta| ||f'||. On an unbounded path ||f'||
+ * grows with u, so past G = 2 the step itself oscillates with a growing amplitude. N-GVF's step
+ * (SPEC §3) sees g' = T with ||T|| = 1 instead: its gain V_g dt k |beta| / L does not grow. */
+TEST_F(ModuleTest, PgvfVirtualStepTurnsUnstableWhereItsGainPassesTwo)
+{
+  const float V = 18.0f, dt = 1.0f / GVF_NORMALIZED_PERIODIC_FREQ;
+  const float beta = 0.5f, L = 0.2f, k = 0.01f;   /* Table I, P-GVF, drifting ellipse */
+  const float params[GVF_TRAJECTORY_MAX_PARAMS] = { 2, 4, 5, 0.05f };
+  /* Parameter of the path where ||f'|| first reaches the value giving gain G. */
+  auto u_at_gain = [&](double G) {
+    double target = G * L / (double(V) * dt * k * beta);
+    for (double u = 1.0; u < 1000.0; u += 0.01) {
+      gvf_curve_point c;
+      gvf_trajectory_get(GVF_TRAJ_DRIFTING_ELLIPSE)->eval(params, to_coord(u), &c);
+      if (std::sqrt(double(c.d1[0]) * c.d1[0] + double(c.d1[1]) * c.d1[1]) >= target) {
+        return u;
+      }
+    }
+    return -1.0;
+  };
+  /* w_dot of each period with the aircraft held at f(u0), guiding point started there. */
+  auto w_dots = [&](uint8_t method, double u0, int periods) {
+    const bool pgvf = method == GVF_NORMALIZED_METHOD_PGVF;
+    gvf_normalized_settings.method = method;
+    gvf_normalized_settings.beta = pgvf ? beta : 1.0f;
+    gvf_normalized_settings.L = pgvf ? L : 1.0f;
+    gvf_normalized_settings.k1 = gvf_normalized_settings.k2 = gvf_normalized_settings.k3 = k;
+    gvf_normalized_settings.w0 = float(u0 / double(gvf_normalized_settings.beta));
+    gvf_normalized_restart();
+    gvf_curve_point c;
+    gvf_trajectory_get(GVF_TRAJ_DRIFTING_ELLIPSE)->eval(params, to_coord(u0), &c);
+    set_state(c.f[0], c.f[1], 100.0f + c.f[2], V, 0, 0);
+    std::vector<double> out;
+    for (int i = 0; i < periods; i++) {
+      EXPECT_TRUE(gvf_normalized_drifting_ellipse_XYZ(0, 0, 100, 0, 2, 4, 5, 0.05f));
+      gvf_normalized_periodic();
+      out.push_back(double(gvf_normalized_telemetry.w_dot));
+    }
+    return out;
+  };
+  const double u_stable = u_at_gain(1.0), u_unstable = u_at_gain(3.0);
+  ASSERT_GT(u_stable, 0.0);
+  ASSERT_GT(u_unstable, u_stable);
+  /* G = 1: every period takes the step's error to ~0. */
+  std::vector<double> settled = w_dots(GVF_NORMALIZED_METHOD_PGVF, u_stable, 200);
+  for (int i = 100; i < 200; i++) {
+    EXPECT_LT(std::fabs(settled[size_t(i)]), 1e-3) << "period " << i << ", u0 " << u_stable;
+  }
+  /* G = 3: |1 - G| = 2, w_dot flips sign and doubles every period (until it leaves the
+   * linear range a few periods later). */
+  std::vector<double> growing = w_dots(GVF_NORMALIZED_METHOD_PGVF, u_unstable, 8);
+  for (size_t i = 1; i + 1 < growing.size(); i++) {
+    EXPECT_LT(growing[i + 1] / growing[i], -1.6) << "period " << i << ", u0 " << u_unstable;
+  }
+  /* N-GVF at the same point with the same k: one sign, shrinking by ~(1 - V dt k) a period. */
+  std::vector<double> ngvf = w_dots(GVF_NORMALIZED_METHOD_NGVF, u_unstable, 200);
+  for (size_t i = 1; i + 1 < ngvf.size(); i++) {
+    double ratio = ngvf[i + 1] / ngvf[i];
+    EXPECT_GT(ratio, 1.0 - 2.0 * double(V * dt * k)) << "period " << i;
+    EXPECT_LT(ratio, 1.0) << "period " << i;
+  }
 }
