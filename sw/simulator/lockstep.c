@@ -460,12 +460,28 @@ void sim_lockstep_close(struct sim_lockstep *ls)
   ls->subscription = NULL;
 }
 
+/* The wind handed to the dynamics: none at all in still air (no steady wind, turbulence
+ * off), which spares the rotation of the wind into body axes in each of the four RK4 stages
+ * of a step and in the truth. The numbers are the same to the bit: turbulence off leaves
+ * the gust at +0 (lockstep_restart_dryden), and a zero wind rotated plus a +0 gust is +0 in
+ * every axis, as is no wind. */
+static void lockstep_wind(const struct sim_lockstep *ls, const struct sim_lockstep_aircraft *a,
+                          const double **wind_ned, const double **gust_body)
+{
+  const int still = ls->turbulence == SIM_TURBULENCE_NONE && ls->wind_ned[0] == 0.0 &&
+                    ls->wind_ned[1] == 0.0 && ls->wind_ned[2] == 0.0;
+  *wind_ned = still ? NULL : ls->wind_ned;
+  *gust_body = still ? NULL : a->gust_body;
+}
+
 /* ---- outbound messages ---- */
 
 void sim_lockstep_truth(const struct sim_lockstep *ls, int i, struct sim_truth *out)
 {
   const struct sim_lockstep_aircraft *a = &ls->aircraft[i];
-  sim_aircraft_truth(&a->dyn, ls->wind_ned, a->gust_body, out);
+  const double *wind_ned, *gust_body;
+  lockstep_wind(ls, a, &wind_ned, &gust_body);
+  sim_aircraft_truth(&a->dyn, wind_ned, gust_body, out);
   out->time_us = ls->time_us; /* a crashed aircraft's own clock stopped with it */
 }
 
@@ -775,12 +791,14 @@ enum sim_lockstep_status sim_lockstep_advance(struct sim_lockstep *ls)
   int flying = 0;
   for (int i = 0; i < ls->cfg.n_aircraft; i++) {
     struct sim_lockstep_aircraft *a = &ls->aircraft[i];
+    const double *wind_ned, *gust_body;
+    lockstep_wind(ls, a, &wind_ned, &gust_body);
     for (int s = 0; s < ls->steps_per_tick && !a->dyn.crashed; s++) {
       if (ls->turbulence != SIM_TURBULENCE_NONE) {
         sim_dryden_step(&a->dryden, sim_airspeed(a->dyn.x, ls->wind_ned, a->gust_body), dt_s,
                         a->gust_body);
       }
-      enum sim_step_result r = sim_aircraft_step(&a->dyn, &a->cmd, ls->wind_ned, a->gust_body,
+      enum sim_step_result r = sim_aircraft_step(&a->dyn, &a->cmd, wind_ned, gust_body,
                                                  ls->dt_us);
       /* sim_aircraft_step checks every state it produces (an aircraft at rest keeps its
        * checked one), so NONFINITE is the only way a NaN can appear. */
