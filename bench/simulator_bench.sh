@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Simulator benchmark: simulated seconds per wall second of the simulator alone, in closed
-# loop with the trivial autopilot in one process over memq://, and in two processes over
-# udpm:// (100 Hz autopilot), with one and six aircraft. Run from the repository root
+# Simulator benchmark: the latency floor of one RK4 step of the flight dynamics, then
+# simulated seconds per wall second of the simulator alone, in closed loop with the trivial
+# autopilot in one process over memq://, and in two processes over udpm:// (100 Hz
+# autopilot), with one and six aircraft. Run from the repository root
 # (`make bench`). Each line gives the exact command; the figure is gvf_sim's own count.
 #
 # The udpm runs go in a private network namespace with its own multicast route when the
@@ -12,6 +13,7 @@ af=conf/airframes/microjet_like.xml
 sim=build/bin/gvf_sim
 ap=build/bin/gvf_trivial_ap
 alone=build/bin/gvf_sim_alone
+fdm=build/bin/gvf_fdm_bench
 
 if [ -z "${SIM_BENCH_IN_NETNS:-}" ] && unshare -rn true 2>/dev/null; then
   exec env SIM_BENCH_IN_NETNS=1 unshare -rn bash "$0" "$@"
@@ -35,6 +37,11 @@ best() { sort -g | tail -1; }
 
 row() { printf '%-46s %8s %8s   %s\n' "$1" "$2" "$3" "$4"; }
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg); best of $REPEAT runs"
+# The latency floor of a 500 Hz RK4 step: four times the one dependency chain of a stage
+# (w / u -> atan -> exp -> the stall sigmoid's division -> lift -> w_dot -> the next stage),
+# with libm; no exact model of the airframe steps faster on this machine, engine aside.
+echo "latency floor ($fdm --floor $af):"
+"$fdm" --floor "$af" | sed 's/^/  /'
 row "case" "x wall" "x CPU" "command"
 
 local_row() {

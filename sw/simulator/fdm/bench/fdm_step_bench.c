@@ -4,11 +4,14 @@
  *        aircraft in trimmed flight, in still air and with steady wind plus Dryden turbulence,
  *        the cost of one truth + sensor sample, and where a step's time goes (each of the
  *        four force evaluations of RK4 is air data + forces (with the propeller) +
- *        derivatives). Thread CPU time, best of several runs (the machine is shared); one
- *        line per figure.
+ *        derivatives), and the latency floor of a step (the one dependency chain that each
+ *        RK4 stage must go through, see run_floor()). Thread CPU time, best of several runs
+ *        (the machine is shared); one line per figure.
  *
- * Usage: gvf_fdm_bench [airframe.xml ...]   (default: the two shipped airframes)
+ * Usage: gvf_fdm_bench [--floor] [airframe.xml ...]   (default: the two shipped airframes;
+ *        --floor: only the latency floor of a step, see run_floor())
  */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -124,11 +127,54 @@ static void run_parts(const struct sim_airframe *af, double airspeed)
   }
 }
 
+/* Latency floor of one RK4 step as the model must compute it: in every stage the body
+ * velocity w of that stage gives alpha = atan(w / u) (eq. 4.24), the stall sigmoid needs
+ * e^{M alpha} and one division (eq. 4.10), the lift (eq. 4.6) the blended C_L, the force
+ * along z the lift (eq. 4.18), w_dot the force (eq. 3.15), and the next stage's w is
+ * w + h w_dot. Only that chain is computed here, with libm as the model calls it, each stage
+ * feeding the next (the loop-carried w): its time is a latency, not a throughput, and no
+ * exact reordering of the model's other work can make a step shorter than four of them.
+ * Returns the best time per stage, in seconds, and prints it. */
+static double run_floor(const struct sim_airframe *af, double airspeed)
+{
+  struct sim_aircraft ac;
+  const double pos[3] = { 0, 0, -1000 };
+  if (sim_aircraft_init_trimmed(&ac, af, pos, 0.0, airspeed) != 0) {
+    return -1.0;
+  }
+  /* Trim values, so that atan and exp see the arguments of trimmed flight. */
+  const double u = ac.x[SIM_U], w0 = ac.x[SIM_W], e0 = af->exp_M_alpha0;
+  const double qbar_s = 0.5 * af->rho * af->S_wing * airspeed * airspeed;
+  const double cl_flat = 0.0, fz_rest = af->mass * af->gravity, h = 0.5e-3;
+  double best = 1e30, w = w0;
+  for (int run = 0; run < BENCH_RUNS; run++) {
+    const double t0 = now_s();
+    for (int i = 0; i < 4 * BENCH_STEPS; i++) {
+      const double alpha = atan(w / u);
+      const double ea = exp(af->M * alpha);
+      const double sigma = (ea + e0 + e0 * ea * ea) / ((ea + e0) * (1.0 + e0 * ea));
+      const double cl = (1.0 - sigma) * (af->C_L_0 + af->C_L_alpha * alpha) + sigma * cl_flat;
+      const double w_dot = (fz_rest - qbar_s * cl) * af->inv_mass;
+      w = w0 + h * w_dot;
+    }
+    const double t = (now_s() - t0) / (4 * BENCH_STEPS);
+    best = t < best ? t : best;
+  }
+  if (!isfinite(w)) {
+    return -1.0;
+  }
+  printf("%-14s %-26s %7.1f ns per stage, %.1f ns per RK4 step = at most %.0fx real time "
+         "at %d Hz\n", af->name, "latency floor", best * 1e9, 4.0 * best * 1e9,
+         1.0 / (4.0 * best * af->rate_hz), af->rate_hz);
+  return best;
+}
+
 int main(int argc, char **argv)
 {
   const char *defaults[] = { "conf/airframes/aerosonde.xml", "conf/airframes/microjet_like.xml" };
-  const char **paths = argc > 1 ? (const char **)&argv[1] : defaults;
-  const int n = argc > 1 ? argc - 1 : 2;
+  const int floor_only = argc > 1 && strcmp(argv[1], "--floor") == 0;
+  const char **paths = argc > 1 + floor_only ? (const char **)&argv[1 + floor_only] : defaults;
+  const int n = argc > 1 + floor_only ? argc - 1 - floor_only : 2;
   static const char *const names[3] = { "RK4 step, still air", "RK4 step + Dryden, wind",
                                         "truth + sensor sample" };
   int status = 0;
@@ -141,7 +187,11 @@ int main(int argc, char **argv)
     }
     /* The trim speed: 25 m/s for the Aerosonde, 16 m/s for a small airframe. */
     const double airspeed = af.mass > 5.0 ? 25.0 : 16.0;
-    for (int c = STILL_AIR; c <= TRUTH_AND_SENSORS; c++) {
+    if (run_floor(&af, airspeed) < 0.0) {
+      fprintf(stderr, "%s: latency floor: no trim at %g m/s\n", af.name, airspeed);
+      status = 1;
+    }
+    for (int c = STILL_AIR; c <= TRUTH_AND_SENSORS && !floor_only; c++) {
       const double t = run_case(&af, airspeed, (enum bench_case)c);
       if (t < 0.0) {
         fprintf(stderr, "%s: %s: the aircraft did not stay in flight\n", af.name, names[c]);
@@ -154,7 +204,9 @@ int main(int argc, char **argv)
       }
       printf("\n");
     }
-    run_parts(&af, airspeed);
+    if (!floor_only) {
+      run_parts(&af, airspeed);
+    }
   }
   return status;
 }
