@@ -4,6 +4,8 @@
 #    independently with lcm.EventLog: channels, seq, stamps), CSVs, summary; N-GVF
 #    converged (mean ||phi|| over the last 20 s below 3 m, the paper's 1.2 m asymptote
 #    plus margin for a run this short);
+#  - one aircraft over udpm (no bridge): same checks, and all threads of the launcher and
+#    of its autopilot kept to one and the same CPU;
 #  - one aircraft in one process (memq://): same checks, and the same N-GVF result;
 #  - Ctrl-C: exit 130, log complete up to the interruption, no autopilot left behind;
 #  - an autopilot killed mid-run: exit 1 naming it;
@@ -58,6 +60,24 @@ awk -v m="$m" 'BEGIN { exit !(m < 3.0) }' || fail "N-GVF did not converge (mean 
 m2=$(ngvf_tail_mean "$dir/udpm1")
 echo "udpm, one aircraft: N-GVF mean ||phi|| over the last 20 s: $m2 m"
 awk -v m="$m2" 'BEGIN { exit !(m < 3.0) }' || fail "N-GVF did not converge over udpm alone"
+
+# --- one aircraft over udpm keeps to one CPU: every thread of the launcher and of its
+# autopilot allowed on the same single CPU (the lockstep runs them in turn; a round trip
+# between two CPUs halves the speed, see sitl_run.c) ---
+"$sitl" tests/sitl/data/short_drifting_ellipse_one.xml --out "$dir/cpu" --duration 100000 \
+  --lcm-url "udpm://239.255.76.67:$((port + 12))?ttl=0" 2>"$dir/cpu.err" &
+pid=$!
+sleep 1
+cpus_of() { for t in /proc/"$1"/task/*; do awk '/^Cpus_allowed_list/ { print $2 }' "$t/status"; done; }
+ap=$(pgrep -P $pid -f gvf_autopilot)
+allowed=$( { cpus_of $pid; cpus_of "$ap"; } | sort -u)
+nthreads=$( { cpus_of $pid; cpus_of "$ap"; } | wc -l)
+kill -INT $pid
+wait $pid
+[ -n "$ap" ] || { cat "$dir/cpu.err"; fail "no autopilot child found"; }
+[ "$nthreads" -ge 4 ] || fail "expected the launcher's and the autopilot's LCM threads, got $nthreads"
+echo "$allowed" | grep -qxE '[0-9]+' \
+  || fail "one-aircraft udpm run not on one CPU: allowed CPUs $(echo $allowed)"
 
 # --- one aircraft in one process, memq ---
 "$sitl" tests/sitl/data/short_drifting_ellipse_one.xml --out "$dir/memq" --lcm-url memq:// \

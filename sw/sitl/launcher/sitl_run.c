@@ -9,6 +9,7 @@
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
+#include <sched.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -253,6 +254,25 @@ static void set_outcome(struct sitl_run_result *res, int status, const char *out
   snprintf(res->outcome, sizeof res->outcome, "%s", outcome);
 }
 
+/* One aircraft over udpm: the simulator and its autopilot run strictly in turn (lockstep),
+ * so a second CPU buys nothing, while each hand-off to a thread sleeping on the other CPU
+ * wakes that CPU from idle, which costs more than the tick's work on a VM (a one-aircraft
+ * run measured ~230x with everything on one CPU, 100-118x with the autopilot on the other;
+ * BENCHMARKS.md, SITL). So the process keeps to the CPU it runs on, the one the kernel
+ * picked as the least loaded at exec: this thread now, LCM's receive thread (started later,
+ * by the first subscription) and the autopilot (through fork and exec) by inheriting the
+ * mask. For the rest of the process, which runs one experiment. Best effort: a refusal
+ * costs only speed. */
+static void keep_to_one_cpu(void)
+{
+  int cpu = sched_getcpu();
+  if (cpu < 0) return;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(cpu, &one);
+  (void)sched_setaffinity(0, sizeof one, &one);
+}
+
 /* One gvf_autopilot child per aircraft, on its bridge port, or on direct_url (one aircraft,
  * no bridge) when bridge is NULL. */
 static int start_autopilots(struct sitl_children *kids, const struct sitl_experiment *exp,
@@ -422,6 +442,7 @@ int sitl_run(const struct sitl_experiment *exp, const struct sitl_options *opts,
    * aircraft); a single aircraft needs no bridge: the instance is its udpm bus itself (two
    * thread hand-offs fewer per message), or memq:// with the autopilot in this process. */
   const int direct_udpm = !in_process && exp->n_aircraft == 1;
+  if (direct_udpm) keep_to_one_cpu();
   lcm_t *lcm = direct_udpm ? sim_link_open(res->lcm_url, err, sizeof err) : lcm_create("memq://");
   if (lcm == NULL) {
     set_outcome(res, 1, "LCM error");

@@ -10,8 +10,9 @@
  * and be dropped. Autopilots are separate processes because the airborne code keeps its state
  * in globals (one aircraft per process, as on a real autopilot board); each is reached over
  * udpm on a port of its own through the bridge (sitl_bridge.h). A single aircraft needs no
- * bridge: the simulator and the logger sit on its udpm bus directly, or, with --lcm-url
- * memq://, its autopilot runs in this process on the same bus.
+ * bridge: the simulator and the logger sit on its udpm bus directly, all on the one CPU the
+ * launcher started on (the lockstep runs them in turn, and a wake-up across CPUs costs more
+ * than a tick), or, with --lcm-url memq://, its autopilot runs in this process on the same bus.
  * Running the simulator in this process rather than spawning gvf_sim saves one process and
  * one hop per message, and gives the progress line and the end of the run without parsing.
  */
