@@ -4,7 +4,9 @@
  *        sim_aircraft.c compiled with every global renamed old_*, see simulator_fdm_ab.sh)
  *        against the current one. The two alternate in short runs, so a load change on the
  *        shared machine (the sibling hyperthread busy or not moves a step by 1.5x) hits both
- *        alike; the figure is the best run of each and their ratio.
+ *        alike; the figure is the best run of each and their ratio. Wall time: the best of
+ *        many short runs is an undisturbed one, while this VM's thread CPU time at times
+ *        reads far below what the code can take (see fdm_step_bench.c's now_s()).
  *
  * Usage: simulator_fdm_ab AIRFRAME   (trimmed still-air flight, 500 Hz steps)
  */
@@ -48,12 +50,12 @@ int main(int argc, char **argv)
       const struct sim_controls c = { ac.actuators.aileron / af.aileron_max,
                                       ac.actuators.elevator / af.elevator_max,
                                       ac.actuators.rudder / af.rudder_max, ac.actuators.throttle };
-      const double t0 = sim_clock_s(CLOCK_THREAD_CPUTIME_ID);
+      const double t0 = sim_clock_s(CLOCK_MONOTONIC);
       for (int i = 0; i < AB_STEPS; i++) {
         failures += (v == 0 ? old_sim_aircraft_step : sim_aircraft_step)(&ac, &c, NULL, NULL,
                                                                          dt_us) != SIM_STEP_OK;
       }
-      const double t = (sim_clock_s(CLOCK_THREAD_CPUTIME_ID) - t0) / AB_STEPS;
+      const double t = (sim_clock_s(CLOCK_MONOTONIC) - t0) / AB_STEPS;
       best[v] = t < best[v] ? t : best[v];
     }
   }

@@ -5,13 +5,14 @@
  *        the cost of one truth + sensor sample, and where a step's time goes (each of the
  *        four force evaluations of RK4 is air data + forces (with the propeller) +
  *        derivatives), and the latency floor of a step (the one dependency chain that each
- *        RK4 stage must go through, see run_floor()). Thread CPU time, best of several runs
- *        (the machine is shared); one line per figure.
+ *        RK4 stage must go through, see run_floor()). Wall time, best of several short runs
+ *        (the machine is shared, see now_s()); one line per figure.
  *
  * Usage: gvf_fdm_bench [--floor] [airframe.xml ...]   (default: the two shipped airframes;
  *        --floor: only the latency floor of a step, see run_floor())
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -25,11 +26,33 @@
 #define BENCH_RUNS 20
 #define BENCH_DT_US 2000
 
-/* CPU time of this thread: on a shared machine the cost of the code, not of the neighbours
- * (wall time equals it on an idle core). */
+/* Wall time, and the best of many short runs: the least disturbed run. Not this thread's CPU
+ * time: on this VM it at times reads far less than the code can take (a step's chain at 60
+ * ns, which would need a 6 GHz clock, in a run whose wall time was several times longer),
+ * so its best of N is biased low; the best wall time is an upper bound that an undisturbed
+ * run reaches (there both clocks agree). */
 static double now_s(void)
 {
-  return sim_clock_s(CLOCK_THREAD_CPUTIME_ID);
+  return sim_clock_s(CLOCK_MONOTONIC);
+}
+
+/* The core clock, from a chain of dependent 64-bit multiplications (3 cycles each on every
+ * x86-64 core since 2008): to give the floor in cycles as well as in nanoseconds. */
+static double clock_ghz(void)
+{
+  volatile uint64_t seed = 0x9e3779b97f4a7c15ULL;
+  uint64_t x = seed;
+  double best = 1e30;
+  for (int run = 0; run < BENCH_RUNS; run++) {
+    const double t0 = now_s();
+    for (int i = 0; i < 4 * BENCH_STEPS; i++) {
+      x *= 0xbf58476d1ce4e5b9ULL;
+    }
+    const double t = (now_s() - t0) / (4 * BENCH_STEPS);
+    best = t < best ? t : best;
+  }
+  seed = x;
+  return 3.0 / (best * 1e9);
 }
 
 enum bench_case { STILL_AIR, TURBULENCE, TRUTH_AND_SENSORS };
@@ -134,21 +157,27 @@ static void run_parts(const struct sim_airframe *af, double airspeed)
  * w + h w_dot. Only that chain is computed here, with libm as the model calls it, each stage
  * feeding the next (the loop-carried w): its time is a latency, not a throughput, and no
  * exact reordering of the model's other work can make a step shorter than four of them.
- * Returns the best time per stage, in seconds, and prints it. */
+ * The model's step (still air, from trim) is timed in alternation with it, in the same
+ * conditions, and put beside it. Returns
+ * the best time per step of the chain, in seconds, or -1 with no trim. */
 static double run_floor(const struct sim_airframe *af, double airspeed)
 {
-  struct sim_aircraft ac;
+  struct sim_aircraft trim;
   const double pos[3] = { 0, 0, -1000 };
-  if (sim_aircraft_init_trimmed(&ac, af, pos, 0.0, airspeed) != 0) {
+  if (sim_aircraft_init_trimmed(&trim, af, pos, 0.0, airspeed) != 0) {
     return -1.0;
   }
+  const struct sim_controls c = { trim.actuators.aileron / af->aileron_max,
+                                  trim.actuators.elevator / af->elevator_max,
+                                  trim.actuators.rudder / af->rudder_max, trim.actuators.throttle };
   /* Trim values, so that atan and exp see the arguments of trimmed flight. */
-  const double u = ac.x[SIM_U], w0 = ac.x[SIM_W], e0 = af->exp_M_alpha0;
+  const double u = trim.x[SIM_U], w0 = trim.x[SIM_W], e0 = af->exp_M_alpha0;
   const double qbar_s = 0.5 * af->rho * af->S_wing * airspeed * airspeed;
   const double cl_flat = 0.0, fz_rest = af->mass * af->gravity, h = 0.5e-3;
-  double best = 1e30, w = w0;
+  double best = 1e30, best_step = 1e30, w = w0;
+  int failures = 0;
   for (int run = 0; run < BENCH_RUNS; run++) {
-    const double t0 = now_s();
+    double t0 = now_s();
     for (int i = 0; i < 4 * BENCH_STEPS; i++) {
       const double alpha = atan(w / u);
       const double ea = exp(af->M * alpha);
@@ -157,15 +186,26 @@ static double run_floor(const struct sim_airframe *af, double airspeed)
       const double w_dot = (fz_rest - qbar_s * cl) * af->inv_mass;
       w = w0 + h * w_dot;
     }
-    const double t = (now_s() - t0) / (4 * BENCH_STEPS);
+    const double t = (now_s() - t0) / BENCH_STEPS;
     best = t < best ? t : best;
+    struct sim_aircraft ac = trim;
+    t0 = now_s();
+    for (int i = 0; i < BENCH_STEPS; i++) {
+      failures += sim_aircraft_step(&ac, &c, NULL, NULL, BENCH_DT_US) != SIM_STEP_OK;
+    }
+    const double t_step = (now_s() - t0) / BENCH_STEPS;
+    best_step = t_step < best_step ? t_step : best_step;
   }
-  if (!isfinite(w)) {
+  if (!isfinite(w) || failures != 0) {
     return -1.0;
   }
-  printf("%-14s %-26s %7.1f ns per stage, %.1f ns per RK4 step = at most %.0fx real time "
-         "at %d Hz\n", af->name, "latency floor", best * 1e9, 4.0 * best * 1e9,
-         1.0 / (4.0 * best * af->rate_hz), af->rate_hz);
+  const double ghz = clock_ghz();
+  printf("%-14s %-26s %7.1f ns per RK4 step = at most %.0fx real time at %d Hz\n", af->name,
+         "latency floor", best * 1e9, 1.0 / (best * af->rate_hz), af->rate_hz);
+  printf("%-14s %-26s %7.1f ns = %.0f cycles at %.2f GHz (3-cycle multiply chain)\n", af->name,
+         "  per stage", best * 0.25e9, best * 0.25e9 * ghz, ghz);
+  printf("%-14s %-26s %7.1f ns = %.2f x the floor\n", af->name, "  model step, alternated",
+         best_step * 1e9, best_step / best);
   return best;
 }
 
@@ -188,7 +228,8 @@ int main(int argc, char **argv)
     /* The trim speed: 25 m/s for the Aerosonde, 16 m/s for a small airframe. */
     const double airspeed = af.mass > 5.0 ? 25.0 : 16.0;
     if (run_floor(&af, airspeed) < 0.0) {
-      fprintf(stderr, "%s: latency floor: no trim at %g m/s\n", af.name, airspeed);
+      fprintf(stderr, "%s: latency floor: no trim at %g m/s, or the step failed\n", af.name,
+              airspeed);
       status = 1;
     }
     for (int c = STILL_AIR; c <= TRUTH_AND_SENSORS && !floor_only; c++) {
