@@ -8,6 +8,18 @@
 # Best of SITL_BENCH_REPEAT runs (default 3): the machine is shared, the best run is the
 # least disturbed. Each row gives the exact command. Run from the repository root.
 set -u
+# In a private network namespace with its own multicast route when the machine allows one
+# (as tests/sitl/test_gvf_sitl.sh does): the udpm runs need no route on the host and neither
+# hear nor disturb other LCM traffic. As root without a user namespace, so that perf still
+# samples the kernel.
+if [ -z "${GVF_SITL_BENCH_NETNS:-}" ]; then
+  ns=-rn
+  [ "$(id -u)" = 0 ] && ns=-n
+  if unshare $ns true 2>/dev/null; then
+    exec env GVF_SITL_BENCH_NETNS=1 unshare $ns bash -c \
+      'ip link set lo up && ip route add 224.0.0.0/4 dev lo && exec bash "$0"' "$0"
+  fi
+fi
 REPEAT=${SITL_BENCH_REPEAT:-3}
 sitl=build/bin/gvf_sitl
 six=conf/experiments/paper_drifting_ellipse.xml
