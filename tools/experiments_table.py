@@ -9,7 +9,10 @@ import sys
 
 
 def fmt(x):
-    return "n/a" if x is None else f"{x:.2f}"
+    """Metres to the centimetre; a runaway error (P-GVF reaches 1e16 m) in powers of ten."""
+    if x is None:
+        return "n/a"
+    return f"{x:.2f}" if abs(x) < 1e6 else f"{x:.1e}"
 
 
 def main():
