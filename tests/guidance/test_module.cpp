@@ -354,3 +354,17 @@ TEST_F(ModuleTest, PgvfVirtualStepTurnsUnstableWhereItsGainPassesTwo)
     EXPECT_LT(ratio, 1.0) << "period " << i;
   }
 }
+
+/* A guiding point 1e20 m away (a runaway P-GVF w) is reported at its distance, not as inf:
+ * the square of the distance is beyond float, the distance is not. */
+TEST_F(ModuleTest, PhiNormOfAFarGuidingPointIsFinite)
+{
+  gvf_normalized_settings.method = GVF_NORMALIZED_METHOD_PGVF;
+  gvf_normalized_settings.w0 = 1e20f;
+  gvf_normalized_restart();
+  ASSERT_TRUE(gvf_normalized_line_XYZ(0, 0, 100, 0, 1, 0, 0));
+  gvf_normalized_periodic();
+  const double expected = std::fabs(double(gvf_normalized_settings.beta)) * 1e20;
+  EXPECT_TRUE(std::isfinite(gvf_normalized_telemetry.phi_norm));
+  EXPECT_NEAR(double(gvf_normalized_telemetry.phi_norm) / expected, 1.0, 1e-5);
+}

@@ -110,6 +110,21 @@ static float dist2_to(const float p[3], const float f[3])
   return dx * dx + dy * dy + dz * dz;
 }
 
+/* ||p - f|| without overflow: a runaway guiding point (P-GVF far out on an unbounded path)
+ * can be 1e19 m away, whose square is beyond float. Non-finite differences give inf/NaN. */
+static float distance_to(const float p[3], const float f[3])
+{
+  float dx = p[0] - f[0], dy = p[1] - f[1], dz = p[2] - f[2];
+  float m = fmaxf(fabsf(dx), fmaxf(fabsf(dy), fabsf(dz)));
+  if (!(m > 0.0f) || !isfinite(dx + dy + dz)) {
+    return sqrtf(dx * dx + dy * dy + dz * dz);
+  }
+  dx /= m;
+  dy /= m;
+  dz /= m;
+  return m * sqrtf(dx * dx + dy * dy + dz * dz);
+}
+
 /** w of the path point closest to p, searched on u in beta w0 +- range (bounded). */
 static struct gvf_coord closest_w(const float p[3], float beta)
 {
@@ -403,7 +418,7 @@ void gvf_normalized_run(float dt)
     tm->chi[i] = field.chi[i];
   }
   tm->chi[3] = field.chi[3];
-  tm->phi_norm = sqrtf(dist2_to(p, curve.f));
+  tm->phi_norm = distance_to(p, curve.f);
 
   uint32_t flags = advance_w(&field, &curve, stationary, dt, beta, &in);
   tm->w = gvf_normalized_run_state.w;
