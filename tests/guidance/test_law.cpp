@@ -214,6 +214,11 @@ TEST(Law, RefusesVerticalOrNonFiniteField)
   in.w_dot = 1.0f;
   EXPECT_EQ(gvf_fixedwing_law(&f, &in, &g, &out), GVF_LAW_INVALID);
   EXPECT_FLOAT_EQ(out.roll, 0.123f);
+  /* An infinite (not NaN) feed-forward: atanf would turn it into a saturated roll. */
+  f.chi[0] = 0.0f;
+  f.chi[1] = 1.0f;
+  EXPECT_EQ(gvf_fixedwing_law(&f, &in, &g, &out), GVF_LAW_INVALID);
+  EXPECT_FLOAT_EQ(out.roll, 0.123f);
 }
 
 /* Far from an unbounded path P-GVF's chi_w grows with ||f'|| ||phi||: a field whose physical part

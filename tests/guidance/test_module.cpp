@@ -368,3 +368,26 @@ TEST_F(ModuleTest, PhiNormOfAFarGuidingPointIsFinite)
   EXPECT_TRUE(std::isfinite(gvf_normalized_telemetry.phi_norm));
   EXPECT_NEAR(double(gvf_normalized_telemetry.phi_norm) / expected, 1.0, 1e-5);
 }
+
+/* A step of w that is not finite (P-GVF's chi_w overflows when its guiding point has run 1e19
+ * along the drifting ellipse) is flagged and skipped: w held, and a finite setpoint (here the
+ * held one: this field's squared horizontal norm is beyond float too, which the law refuses). */
+TEST_F(ModuleTest, NonFiniteStepOfWIsFlaggedAndSkipped)
+{
+  gvf_normalized_settings.method = GVF_NORMALIZED_METHOD_PGVF;
+  gvf_normalized_settings.beta = 0.5f;
+  gvf_normalized_settings.L = 0.2f;
+  gvf_normalized_settings.k1 = gvf_normalized_settings.k2 = gvf_normalized_settings.k3 = 0.01f;
+  gvf_normalized_settings.w0 = 2e19f;
+  gvf_normalized_restart();
+  ASSERT_TRUE(gvf_normalized_drifting_ellipse_XYZ(0, 0, 100, 0, 2, 4, 5, 0.05f));
+  gvf_normalized_periodic();
+  const struct gvf_normalized_telemetry &t = gvf_normalized_telemetry;
+  ASSERT_FALSE(std::isfinite(t.chi[3])) << "the case needs an overflowing chi_w";
+  EXPECT_TRUE(std::isfinite(t.chi[0]) && std::isfinite(t.chi[1]));
+  EXPECT_NE(t.status_flags & GVF_NORMALIZED_FLAG_OUTPUT_INVALID, 0u);
+  EXPECT_EQ(w_now(), double(2e19f)) << "w held";
+  EXPECT_EQ(t.w_dot, 0.0f);
+  EXPECT_TRUE(std::isfinite(h_ctl_roll_setpoint));
+  EXPECT_NE(h_ctl_roll_setpoint, kSentinel);
+}

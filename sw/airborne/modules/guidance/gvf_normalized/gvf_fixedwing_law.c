@@ -92,7 +92,8 @@ enum gvf_law_status gvf_fixedwing_law(const struct gvf_field *field, const struc
   /* Coordinated turn: tan(phi) = omega V_g / (g cos theta). */
   float roll = gains->k_roll *
                atanf(out->heading_rate * in->ground_speed / (GVF_LAW_GRAVITY * cosf(in->pitch)));
-  if (!isfinite(climb) || !isfinite(roll)) {
+  /* The heading rate too: atanf() would map an infinite one to a finite, saturated roll. */
+  if (!isfinite(out->heading_rate) || !isfinite(climb) || !isfinite(roll)) {
     return GVF_LAW_INVALID;
   }
   out->climb_rate = clampf(climb, gains->climb_max, &out->climb_saturated);

@@ -355,6 +355,11 @@ static uint32_t advance_w(const struct gvf_field *field, const struct gvf_curve_
   if (step_ok && isfinite(dw)) {
     gvf_normalized_run_state.w = gvf_coord_add_float(gvf_normalized_run_state.w, dw);
     gvf_normalized_telemetry.w_dot = dw / dt;
+  } else if (step_ok) {
+    /* E.g. P-GVF's chi_w overflowing once its guiding point has run away: w is held, so the
+     * law's feed-forward must not see a rate either. */
+    flags |= GVF_NORMALIZED_FLAG_OUTPUT_INVALID;
+    in->w_dot = 0.0f;
   }
   return flags;
 }
