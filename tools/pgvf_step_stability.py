@@ -5,8 +5,9 @@ SPEC §2's explicit step w += dt V_g chi_w / ||chi_p,xy||, with the aircraft nea
 linearises around its rest point to w_err *= 1 - G, G = V_g dt k |beta| ||f'(beta w)|| / L
 (tests/guidance/test_module.cpp, PgvfVirtualStepTurnsUnstableWhereItsGainPassesTwo). On the
 drifting ellipse ||f'|| grows with |u|, so G reaches 2 at a w that the gains predict. For each
-P-GVF aircraft on that path this prints that w, and the w and time at which its log shows the
-oscillation start (w_dot changing sign 8 periods in a row while growing 4-fold).
+P-GVF aircraft on that path this prints where G, evaluated along the log (its w, its ground
+speed at the time), first reaches 2, and where the log shows the oscillation start (w_dot
+changing sign 8 periods in a row while growing 4-fold).
 
     tools/pgvf_step_stability.py out/experiments/drifting_ellipse
 """
@@ -34,16 +35,12 @@ def drifting_ellipse_speed(params, u):
     return math.hypot(ax * c - ax * u * om * s + vx, ay * s + ay * u * om * c)
 
 
-def predicted_w(params, beta, L, k, ground_speed, dt, u_start, direction):
-    """First w along the direction of travel from u_start where G reaches 2 (None if not
-    within 10 000 of u)."""
-    target = 2.0 * L / (ground_speed * dt * k * abs(beta))
-    step = 0.01 * direction
-    u = u_start
-    for _ in range(1000000):
-        if drifting_ellipse_speed(params, u) >= target:
-            return u / beta
-        u += step
+def gain_crossing(params, beta, L, k, dt, w, ground_speed):
+    """Index of the first sample where G = V_g dt k |beta| ||f'(beta w)|| / L reaches 2."""
+    for i in range(len(w)):
+        g = ground_speed[i] * dt * k * abs(beta) * drifting_ellipse_speed(params, beta * w[i]) / L
+        if g >= 2.0:
+            return i
     return None
 
 
@@ -57,9 +54,9 @@ def observed_onset(t, w, w_dot):
 
 
 def analyse(run_dir):
-    """One dict per P-GVF aircraft on the drifting ellipse: id, gains, ground speed, period,
-    w_predicted (None if G never reaches 2 within reach), and w_onset, t_onset, phi_onset
-    (None when the log shows no onset)."""
+    """One dict per P-GVF aircraft on the drifting ellipse: id, gains, period, w_predicted and
+    t_predicted where G first reaches 2, and w_onset, t_onset, phi_onset where the oscillation
+    starts (None where there is none)."""
     with open(os.path.join(run_dir, "run.json")) as f:
         run = json.load(f)
     log = sitl_log.read_log(os.path.join(run_dir, "run.lcm"),
@@ -82,13 +79,10 @@ def analyse(run_dir):
              "L": float(tel["L"][guided][0]), "k": float(tel["k_0"][guided][0]),
              "dt": float(np.median(np.diff(t)))}
         state = log.columns(f"SIM_STATE_{ac['id']}")
-        speeds = np.hypot(state["vel_enu_0"], state["vel_enu_1"])[state["utime"] / 1e6 >= t[0]]
-        r["ground_speed"] = float(np.median(speeds))
-        # The direction of travel along u: the sign of the guiding point's first minute.
-        first = t < t[0] + 60.0
-        direction = 1.0 if r["beta"] * np.median(w_dot[first]) >= 0 else -1.0
-        r["w_predicted"] = predicted_w(params, r["beta"], r["L"], r["k"], r["ground_speed"],
-                                       r["dt"], r["beta"] * w[0], direction)
+        speed = np.interp(t, state["utime"] / 1e6, np.hypot(state["vel_enu_0"], state["vel_enu_1"]))
+        j = gain_crossing(params, r["beta"], r["L"], r["k"], r["dt"], w, speed)
+        r["w_predicted"] = None if j is None else float(w[j])
+        r["t_predicted"] = None if j is None else float(t[j])
         i = observed_onset(t, w, w_dot)
         r["w_onset"] = None if i is None else float(w[i])
         r["t_onset"] = None if i is None else float(t[i])
@@ -103,14 +97,13 @@ def main(argv=None):
     args = parser.parse_args(argv)
     results = analyse(args.run_dir)
     for r in results:
-        pred = ("none within reach" if r["w_predicted"] is None
-                else f"w = {r['w_predicted']:.1f}")
+        pred = ("G never reaches 2" if r["w_predicted"] is None else
+                f"G reaches 2 at w = {r['w_predicted']:.1f}, t = {r['t_predicted']:.1f} s")
         seen = ("none in the log" if r["w_onset"] is None else
                 f"w = {r['w_onset']:.1f} at t = {r['t_onset']:.1f} s "
                 f"(||phi|| {r['phi_onset']:.2f} m)")
-        print(f"AC {r['id']}: beta {r['beta']:g}, L {r['L']:g}, k {r['k']:g}, "
-              f"V_g {r['ground_speed']:.1f} m/s, dt {r['dt']:g} s: G = 2 predicted at {pred}; "
-              f"oscillation onset {seen}")
+        print(f"AC {r['id']}: beta {r['beta']:g}, L {r['L']:g}, k {r['k']:g}, dt {r['dt']:g} s: "
+              f"{pred}; oscillation onset {seen}")
     if not results:
         print("pgvf_step_stability: no P-GVF aircraft on the drifting ellipse in this run",
               file=sys.stderr)
