@@ -14,7 +14,7 @@
 #include <time.h>
 
 #include "sim_aircraft.h"
-#include "sim_clock.h"
+#include "host_clock.h"
 
 #define AB_ROUNDS 60
 #define AB_STEPS 10000
@@ -50,12 +50,12 @@ int main(int argc, char **argv)
       const struct sim_controls c = { ac.actuators.aileron / af.aileron_max,
                                       ac.actuators.elevator / af.elevator_max,
                                       ac.actuators.rudder / af.rudder_max, ac.actuators.throttle };
-      const double t0 = sim_clock_s(CLOCK_MONOTONIC);
+      const double t0 = host_clock_s(CLOCK_MONOTONIC);
       for (int i = 0; i < AB_STEPS; i++) {
         failures += (v == 0 ? old_sim_aircraft_step : sim_aircraft_step)(&ac, &c, NULL, NULL,
                                                                          dt_us) != SIM_STEP_OK;
       }
-      const double t = (sim_clock_s(CLOCK_MONOTONIC) - t0) / AB_STEPS;
+      const double t = (host_clock_s(CLOCK_MONOTONIC) - t0) / AB_STEPS;
       best[v] = t < best[v] ? t : best[v];
     }
   }

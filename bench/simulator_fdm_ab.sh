@@ -9,13 +9,13 @@ set -eu
 rev=${1:-HEAD~1}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-flags="-Isw/simulator -Isw/simulator/fdm -Isw/conf -I/usr/include/libxml2 -std=c99 -D_POSIX_C_SOURCE=200809L -O2"
+flags="-Isw/host -Isw/simulator -Isw/simulator/fdm -Isw/conf -I/usr/include/libxml2 -std=c99 -D_POSIX_C_SOURCE=200809L -O2"
 git show "$rev:sw/simulator/fdm/sim_aircraft.c" >"$tmp/old.c"
 gcc $flags -c "$tmp/old.c" -o "$tmp/old_raw.o"
 nm -g --defined-only "$tmp/old_raw.o" | awk '{ print $3 " old_" $3 }' >"$tmp/renames"
 objcopy --redefine-syms="$tmp/renames" "$tmp/old_raw.o" "$tmp/old.o"
 gcc $flags bench/simulator_fdm_ab.c "$tmp/old.o" build/host/libgvf_fdm.a build/host/libgvf_conf.a \
-  build/host/libgvf_simulator.a \
+  build/host/libgvf_host.a \
   -lxml2 -lm -o "$tmp/ab"
 echo "old = $rev:sw/simulator/fdm/sim_aircraft.c, new = working tree; load average $(cut -d' ' -f1-3 /proc/loadavg)"
 for af in conf/airframes/aerosonde.xml conf/airframes/microjet_like.xml; do

@@ -14,7 +14,7 @@
 #include "cli_args.h"
 #include "lcm_link.h"
 #include "lockstep.h"
-#include "sim_clock.h"
+#include "host_clock.h"
 #include "trivial_autopilot.h"
 
 #define SIM_WHO "gvf_sim"
@@ -387,7 +387,7 @@ int main(int argc, char **argv)
     lcm_destroy(lcm);
     return init == -2 ? SIM_EXIT_LCM : SIM_EXIT_USAGE;
   }
-  double wall0 = sim_clock_s(CLOCK_MONOTONIC), cpu0 = sim_clock_s(CLOCK_PROCESS_CPUTIME_ID);
+  double wall0 = host_clock_s(CLOCK_MONOTONIC), cpu0 = host_clock_s(CLOCK_PROCESS_CPUTIME_ID);
   enum sim_lockstep_status s;
   struct sigaction on_signal;
   memset(&on_signal, 0, sizeof on_signal);
@@ -397,8 +397,8 @@ int main(int argc, char **argv)
   do {
     s = sim_lockstep_tick(&ls);
   } while (s == SIM_LOCKSTEP_RUNNING && !sim_interrupted);
-  double wall = sim_clock_s(CLOCK_MONOTONIC) - wall0;
-  double cpu = sim_clock_s(CLOCK_PROCESS_CPUTIME_ID) - cpu0;
+  double wall = host_clock_s(CLOCK_MONOTONIC) - wall0;
+  double cpu = host_clock_s(CLOCK_PROCESS_CPUTIME_ID) - cpu0;
   if (s == SIM_LOCKSTEP_RUNNING || s == SIM_LOCKSTEP_INTERRUPTED) {
     s = SIM_LOCKSTEP_INTERRUPTED; /* between two ticks, or inside one */
     fprintf(stderr, "%s: interrupted at t=%.6f s\n", SIM_WHO, (double)ls.time_us * 1e-6);

@@ -10,11 +10,11 @@ $(call add_lib,gvf_fdm,$(GVF_FDM_SRCS))
 
 # The simulator program's library comes first once its fragment sets
 # GVF_SIMULATOR_LIB := gvf_simulator (recursive "=" so the include order does not matter).
-TEST_LIBS_simulator = $(GVF_SIMULATOR_LIB) gvf_fdm gvf_conf lcmtypes
+TEST_LIBS_simulator = $(GVF_SIMULATOR_LIB) gvf_fdm gvf_conf lcmtypes gvf_host
 TEST_LDLIBS_simulator := -llcm -lxml2
 
 # `make bench`: cost of one RK4 step of the library alone (see BENCHMARKS.md).
-$(call add_prog,gvf_fdm_bench,sw/simulator/fdm/bench/fdm_step_bench.c,gvf_fdm gvf_conf gvf_simulator,-lxml2)
+$(call add_prog,gvf_fdm_bench,sw/simulator/fdm/bench/fdm_step_bench.c,gvf_fdm gvf_conf gvf_host,-lxml2)
 .PHONY: bench_fdm
 bench_fdm: $(BUILD)/bin/gvf_fdm_bench
 	$(BUILD)/bin/gvf_fdm_bench

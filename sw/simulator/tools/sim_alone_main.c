@@ -12,7 +12,7 @@
 
 #include "cli_args.h"
 #include "lockstep.h"
-#include "sim_clock.h"
+#include "host_clock.h"
 #include "trivial_autopilot.h"
 
 int main(int argc, char **argv)
@@ -58,7 +58,7 @@ int main(int argc, char **argv)
     fprintf(stderr, "gvf_sim_alone: %s\n", err);
     return 2;
   }
-  double t0 = sim_clock_s(CLOCK_MONOTONIC), cpu0 = sim_clock_s(CLOCK_PROCESS_CPUTIME_ID);
+  double t0 = host_clock_s(CLOCK_MONOTONIC), cpu0 = host_clock_s(CLOCK_PROCESS_CPUTIME_ID);
   enum sim_lockstep_status s = SIM_LOCKSTEP_RUNNING;
   while (s == SIM_LOCKSTEP_RUNNING) {
     s = sim_lockstep_publish(&ls);
@@ -74,8 +74,8 @@ int main(int argc, char **argv)
       s = sim_lockstep_advance(&ls);
     }
   }
-  double wall = sim_clock_s(CLOCK_MONOTONIC) - t0;
-  double cpu = sim_clock_s(CLOCK_PROCESS_CPUTIME_ID) - cpu0;
+  double wall = host_clock_s(CLOCK_MONOTONIC) - t0;
+  double cpu = host_clock_s(CLOCK_PROCESS_CPUTIME_ID) - cpu0;
   double sim_s = (double)ls.time_us * 1e-6;
   printf("gvf_sim_alone: %s: %.3f s simulated, %d aircraft, %d Hz steps, %.3f s wall, %.0fx "
          "real time (%.3f s CPU, %.0fx per CPU second), crashes=%llu, hash=%016llx\n",

@@ -10,7 +10,7 @@
 
 #include "cli_args.h"
 #include "lcm_link.h"
-#include "sim_clock.h"
+#include "host_clock.h"
 #include "trivial_autopilot.h"
 
 #define TRIVIAL_AP_WHO "gvf_trivial_ap"
@@ -128,7 +128,7 @@ int main(int argc, char **argv)
     fprintf(stderr, "%s: %s\n", TRIVIAL_AP_WHO, err);
     return 1;
   }
-  double last = sim_clock_s(CLOCK_MONOTONIC);
+  double last = host_clock_s(CLOCK_MONOTONIC);
   uint64_t answered = 0;
   int status = 0;
   while (!ap.stop_received) {
@@ -137,7 +137,7 @@ int main(int argc, char **argv)
       status = 1;
       break;
     }
-    double now = sim_clock_s(CLOCK_MONOTONIC);
+    double now = host_clock_s(CLOCK_MONOTONIC);
     if (ap.answered != answered) {
       answered = ap.answered;
       last = now;

@@ -7,7 +7,7 @@
 # fragment appends its libraries to TEST_LIBS_sitl / TEST_LDLIBS_sitl with +=.
 CPPFLAGS += -Isw/sitl/autopilot -Isw/simulator/fdm -Isw/conf -I/usr/include/libxml2
 
-SITL_AUTOPILOT_LIBS := gvf_sitl_autopilot gvf_airborne gvf_modules gvf_conf lcmtypes
+SITL_AUTOPILOT_LIBS := gvf_sitl_autopilot gvf_airborne gvf_modules gvf_conf lcmtypes gvf_host
 
 $(call add_lib,gvf_sitl_autopilot,sw/sitl/autopilot/sitl_autopilot.c \
   sw/sitl/autopilot/sitl_flight_plan.c sw/sitl/autopilot/sitl_fp_registry.c \

@@ -11,6 +11,7 @@
 #include <lcm/lcm.h>
 
 #include "firmwares/fixedwing/autopilot.h"
+#include "host_clock.h"
 #include "sitl_autopilot.h"
 #include "sitl_cli_args.h"
 
@@ -47,13 +48,6 @@ static void usage(FILE *out)
     "Exit status: 0 stopped by SIM_CONTROL STOP, 1 LCM failure, 2 bad arguments, airframe or\n"
     "flight plan, 3 no state for --timeout seconds.\n",
     DEFAULT_LCM_URL, AUTOPILOT_MAIN_FREQUENCY);
-}
-
-static double wall_seconds(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 int main(int argc, char **argv)
@@ -139,7 +133,7 @@ int main(int argc, char **argv)
 
   const struct sitl_autopilot_stats *st = sitl_autopilot_stats(ap);
   int status = EXIT_STOPPED;
-  double last_progress = wall_seconds();
+  double last_progress = host_clock_s(CLOCK_MONOTONIC);
   uint64_t last_seen = 0;
   while (!st->stop_received) {
     const int rc = lcm_handle_timeout(lcm, 100);
@@ -148,7 +142,7 @@ int main(int argc, char **argv)
       status = EXIT_RUNTIME;
       break;
     }
-    const double now = wall_seconds();
+    const double now = host_clock_s(CLOCK_MONOTONIC);
     /* A re-sent state (duplicate) also shows the simulator is alive. */
     const uint64_t seen = st->ticks + st->duplicates;
     if (seen != last_seen) {

@@ -14,6 +14,7 @@
 #include "firmwares/fixedwing/flight_plan.h"
 #include "firmwares/fixedwing/guidance_v.h"
 #include "firmwares/fixedwing/stabilization.h"
+#include "host_clock.h"
 #include "modules/guidance/gvf_normalized/gvf_normalized.h"
 #include "sitl_airframe_gains.h"
 #include "sitl_cli_args.h"
@@ -39,13 +40,6 @@ static void usage(FILE *out)
     "  --gain NAME=VALUE   override an AUTOPILOT gain, SI units (repeatable), e.g. ROLL_MAX=0.8\n"
     "  --help\n"
     "Exit status: 0 flown, 1 crashed or a non-finite error, 2 bad arguments or files.\n");
-}
-
-static double wall_seconds(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 int main(int argc, char **argv)
@@ -133,7 +127,7 @@ int main(int argc, char **argv)
   double sum = 0.0, max = 0.0;
   long n = 0;
   bool finite = true;
-  const double t0 = wall_seconds();
+  const double t0 = host_clock_s(CLOCK_MONOTONIC);
   for (long i = 0; i < ticks && !cl.crashed; i++) {
     sitl_closed_loop_tick(&cl);
     if (guided_from < 0 && gvf_normalized_telemetry.trajectory != GVF_TRAJ_NONE) {
@@ -147,7 +141,7 @@ int main(int argc, char **argv)
       n++;
     }
   }
-  const double wall = wall_seconds() - t0;
+  const double wall = host_clock_s(CLOCK_MONOTONIC) - t0;
   const double flown = (double)cl.truth.time_us * 1e-6;
   printf("%s on %s, method %s beta %g L %g k %g,%g,%g, roll max %.3f rad: ", cfg.flight_plan,
          cfg.airframe, s->method ? "ngvf" : "pgvf", (double)s->beta, (double)s->L, (double)s->k1,

@@ -10,7 +10,7 @@ SITL_LAUNCHER_SRCS := sw/sitl/launcher/sitl_cli.c sw/sitl/launcher/sitl_experime
 # SITL_AUTOPILOT_LIBS (autopilot.mk, included before this fragment): the in-process autopilot
 # of a single-aircraft memq:// run. Make drops repeated prerequisites, keeping the first, so
 # the libraries everyone needs (conf, LCM types) are moved to the end of the list.
-SITL_COMMON_LIBS := gvf_conf lcmtypes
+SITL_COMMON_LIBS := gvf_conf lcmtypes gvf_host
 SITL_LAUNCHER_LIBS := sitl_launcher $(filter-out $(SITL_COMMON_LIBS),$(SITL_AUTOPILOT_LIBS)) \
                       gvf_simulator gvf_fdm $(SITL_COMMON_LIBS)
 $(call add_lib,sitl_launcher,$(SITL_LAUNCHER_SRCS))

@@ -17,6 +17,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "host_clock.h"
 #include "lcm_link.h"
 #include "lockstep.h"
 #include "sim_airframe.h"
@@ -39,13 +40,6 @@ volatile sig_atomic_t sitl_run_interrupt_signal = 0;
 #define PROGRESS_FORCED_PERIOD_S 1.0  /* --progress off a terminal */
 /* Checks of the wall clock and of the children every this many ticks. */
 #define CHECK_EVERY_TICKS 32
-
-static double now_s(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int make_dirs(const char *path, char *err, size_t err_len)
 {
@@ -206,7 +200,7 @@ static void progress_show(struct progress *p, const struct sim_lockstep *ls,
                           const struct sitl_experiment *exp, const sitl_logger_t *lg, int force)
 {
   if (!p->enabled) return;
-  double t = now_s();
+  double t = host_clock_s(CLOCK_MONOTONIC);
   double period = p->tty ? PROGRESS_TTY_PERIOD_S
                          : p->forced ? PROGRESS_FORCED_PERIOD_S : PROGRESS_LINE_PERIOD_S;
   if (!force && t - p->last < period) return;
@@ -232,9 +226,10 @@ static void progress_end(struct progress *p)
 /* Handles LCM until it has been quiet for DRAIN_QUIET_MS. */
 static void drain(lcm_t *lcm)
 {
-  double start = now_s(), last = start;
-  while ((now_s() - last) * 1000.0 < DRAIN_QUIET_MS && (now_s() - start) * 1000.0 < DRAIN_MAX_MS) {
-    if (lcm_handle_timeout(lcm, 10) > 0) last = now_s();
+  double start = host_clock_s(CLOCK_MONOTONIC), last = start;
+  while ((host_clock_s(CLOCK_MONOTONIC) - last) * 1000.0 < DRAIN_QUIET_MS &&
+         (host_clock_s(CLOCK_MONOTONIC) - start) * 1000.0 < DRAIN_MAX_MS) {
+    if (lcm_handle_timeout(lcm, 10) > 0) last = host_clock_s(CLOCK_MONOTONIC);
   }
 }
 
@@ -462,7 +457,7 @@ int sitl_run(const struct sitl_experiment *exp, const struct sitl_options *opts,
 
   struct sim_lockstep *ls = calloc(1, sizeof *ls);
   struct sitl_children kids = {0};
-  double t0 = now_s();
+  double t0 = host_clock_s(CLOCK_MONOTONIC);
   struct progress prog = {.tty = isatty(STDERR_FILENO), .start = t0, .last = t0};
   /* Off only on request: off a terminal it is one line every 10 s, so short runs are silent. */
   prog.enabled = opts->progress != SITL_PROGRESS_OFF;
@@ -497,7 +492,7 @@ int sitl_run(const struct sitl_experiment *exp, const struct sitl_options *opts,
     res->n_crashed = (int)ls->counters.crashes;
     sim_lockstep_close(ls);
   }
-  res->wall_time_s = now_s() - t0;
+  res->wall_time_s = host_clock_s(CLOCK_MONOTONIC) - t0;
   sitl_children_stop(&kids, CHILD_STOP_GRACE_MS);
   sitl_bridge_destroy(bridge);
   sitl_autopilot_destroy(inproc);

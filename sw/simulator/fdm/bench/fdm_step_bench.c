@@ -18,7 +18,7 @@
 #include <time.h>
 
 #include "sim_aircraft.h"
-#include "sim_clock.h"
+#include "host_clock.h"
 #include "sim_sensors.h"
 #include "sim_wind.h"
 
@@ -33,7 +33,7 @@
  * run reaches (there both clocks agree). */
 static double now_s(void)
 {
-  return sim_clock_s(CLOCK_MONOTONIC);
+  return host_clock_s(CLOCK_MONOTONIC);
 }
 
 /* The core clock, from a chain of dependent 64-bit multiplications (3 cycles each on every

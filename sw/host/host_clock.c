@@ -1,10 +1,10 @@
 /**
- * @file sim_clock.c
+ * @file host_clock.c
  * @brief Seconds on a POSIX clock.
  */
-#include "sim_clock.h"
+#include "host_clock.h"
 
-double sim_clock_s(clockid_t clock)
+double host_clock_s(clockid_t clock)
 {
   struct timespec t;
   clock_gettime(clock, &t);

@@ -1,0 +1,4 @@
+# Small utilities shared by the host programs (simulator, SITL autopilot and launcher, benches):
+# library gvf_host. Nothing here is airborne code.
+CPPFLAGS += -Isw/host
+$(call add_lib,gvf_host,sw/host/host_clock.c)
