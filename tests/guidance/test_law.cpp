@@ -240,4 +240,11 @@ TEST(Law, CourseIsJudgedOnThePhysicalPartOfTheField)
   f.chi[2] = 1001.0f;
   EXPECT_TRUE(gvf_law_field_is_vertical(f.chi));
   EXPECT_EQ(gvf_fixedwing_law(&f, &in, &g, &out), GVF_LAW_FIELD_VERTICAL);
+  /* A runaway guiding point's field, 1e30 east: its squares are beyond float, its course is not. */
+  f.chi[0] = 1e30f;
+  f.chi[2] = 1e26f;
+  EXPECT_FALSE(gvf_law_field_is_vertical(f.chi));
+  ASSERT_EQ(gvf_fixedwing_law(&f, &in, &g, &out), GVF_LAW_OK);
+  EXPECT_NEAR(out.course_error, 0.0, 1e-5);
+  EXPECT_NEAR(out.climb_rate, g.k_climb * 18.0 * 1e-4, 1e-6) << "climb from X_z / ||X_xy||";
 }

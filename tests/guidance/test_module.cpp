@@ -294,7 +294,7 @@ TEST_F(ModuleTest, TurnSideHoldsWhenTheCourseWigglesAroundTheReversal)
  * point to w_err *= 1 - G, G = V_g dt k |beta| ||f'|| / L, since d chi_w / dw = -L^2 beta^2 k
  * ||f'||^2 near the path and ||chi_p,xy|| = L^3 |beta| ||f'||. On an unbounded path ||f'||
  * grows with u, so past G = 2 the step itself oscillates with a growing amplitude. N-GVF's step
- * (SPEC §3) sees g' = T with ||T|| = 1 instead: its gain V_g dt k |beta| / L does not grow. */
+ * (SPEC §3) sees g' = T with ||T|| = 1 instead: its gain V_g dt k L^2 |beta| does not grow. */
 TEST_F(ModuleTest, PgvfVirtualStepTurnsUnstableWhereItsGainPassesTwo)
 {
   const float V = 18.0f, dt = 1.0f / GVF_NORMALIZED_PERIODIC_FREQ;
@@ -340,6 +340,9 @@ TEST_F(ModuleTest, PgvfVirtualStepTurnsUnstableWhereItsGainPassesTwo)
   for (int i = 100; i < 200; i++) {
     EXPECT_LT(std::fabs(settled[size_t(i)]), 1e-3) << "period " << i << ", u0 " << u_stable;
   }
+  EXPECT_EQ(gvf_normalized_telemetry.status_flags & ~uint32_t(GVF_NORMALIZED_FLAG_ROLL_SATURATED), 0u);
+  EXPECT_GT(std::fabs(w_now() - u_stable / double(beta)), 1e-3)
+      << "settled at its rest point, behind the aircraft, not held";
   /* G = 3: |1 - G| = 2, w_dot flips sign and doubles every period (until it leaves the
    * linear range a few periods later). */
   std::vector<double> growing = w_dots(GVF_NORMALIZED_METHOD_PGVF, u_unstable, 8);
@@ -370,8 +373,9 @@ TEST_F(ModuleTest, PhiNormOfAFarGuidingPointIsFinite)
 }
 
 /* A step of w that is not finite (P-GVF's chi_w overflows when its guiding point has run 1e19
- * along the drifting ellipse) is flagged and skipped: w held, and a finite setpoint (here the
- * held one: this field's squared horizontal norm is beyond float too, which the law refuses). */
+ * along the drifting ellipse) is flagged and skipped: w held, and the law, which still has a
+ * finite physical field (1e19-sized: its squares are beyond float, the law scales it), flies
+ * that field with no rate of w in its feed-forward (a NaN rate would make it refuse). */
 TEST_F(ModuleTest, NonFiniteStepOfWIsFlaggedAndSkipped)
 {
   gvf_normalized_settings.method = GVF_NORMALIZED_METHOD_PGVF;
@@ -385,9 +389,12 @@ TEST_F(ModuleTest, NonFiniteStepOfWIsFlaggedAndSkipped)
   const struct gvf_normalized_telemetry &t = gvf_normalized_telemetry;
   ASSERT_FALSE(std::isfinite(t.chi[3])) << "the case needs an overflowing chi_w";
   EXPECT_TRUE(std::isfinite(t.chi[0]) && std::isfinite(t.chi[1]));
-  EXPECT_NE(t.status_flags & GVF_NORMALIZED_FLAG_OUTPUT_INVALID, 0u);
+  EXPECT_NE(t.status_flags & GVF_NORMALIZED_FLAG_W_STEP_INVALID, 0u);
+  EXPECT_EQ(t.status_flags & (GVF_NORMALIZED_FLAG_OUTPUT_INVALID | GVF_NORMALIZED_FLAG_FIELD_VERTICAL), 0u)
+      << "the law ran on the physical field";
   EXPECT_EQ(w_now(), double(2e19f)) << "w held";
   EXPECT_EQ(t.w_dot, 0.0f);
   EXPECT_TRUE(std::isfinite(h_ctl_roll_setpoint));
   EXPECT_NE(h_ctl_roll_setpoint, kSentinel);
+  EXPECT_EQ(h_ctl_roll_setpoint, t.roll_sp);
 }

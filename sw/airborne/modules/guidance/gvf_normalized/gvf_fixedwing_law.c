@@ -53,10 +53,24 @@ static float clampf(float x, float bound, bool *saturated)
   return x > bound ? bound : (x < -bound ? -bound : x);
 }
 
+/* Above this the squares of the field's components could overflow float: the law works on
+ * chi / max|chi_p,i| instead (it depends only on the field's direction and the ratio of J to X).
+ * Below it nothing is scaled, so normal flight is computed exactly as written. */
+#define GVF_LAW_SCALE_ABOVE 1e15f
+
+/* 1 / max |chi_p,i| when that maximum is finite and above GVF_LAW_SCALE_ABOVE, else 1. */
+static float field_scale(const float chi[4])
+{
+  float m = fmaxf(fabsf(chi[0]), fmaxf(fabsf(chi[1]), fabsf(chi[2])));
+  return m > GVF_LAW_SCALE_ABOVE && isfinite(m) ? 1.0f / m : 1.0f;
+}
+
 bool gvf_law_field_is_vertical(const float chi[4])
 {
-  float h2 = chi[0] * chi[0] + chi[1] * chi[1];
-  float p2 = h2 + chi[2] * chi[2];
+  const float k = field_scale(chi);
+  float hx = k * chi[0], hy = k * chi[1], vz = k * chi[2];
+  float h2 = hx * hx + hy * hy;
+  float p2 = h2 + vz * vz;
   return !(h2 > GVF_LAW_MIN_HORIZONTAL_FRACTION * GVF_LAW_MIN_HORIZONTAL_FRACTION * p2);
 }
 
@@ -64,11 +78,12 @@ enum gvf_law_status gvf_fixedwing_law(const struct gvf_field *field, const struc
                                       const struct gvf_law_gains *gains, struct gvf_law_output *out)
 {
   const float *X = field->chi;
-  float hx = X[0], hy = X[1];
-  float h2 = hx * hx + hy * hy;
   if (gvf_law_field_is_vertical(X)) {
-    return isfinite(h2 + X[2] * X[2] + X[3] * X[3]) ? GVF_LAW_FIELD_VERTICAL : GVF_LAW_INVALID;
+    return isfinite(X[0] + X[1] + X[2] + X[3]) ? GVF_LAW_FIELD_VERTICAL : GVF_LAW_INVALID;
   }
+  const float k = field_scale(X);
+  float hx = k * X[0], hy = k * X[1];
+  float h2 = hx * hx + hy * hy;
   float h_norm = sqrtf(h2);
 
   /* Feed-forward: rate of the desired course atan2(X_x, X_y) along xi_dot = (p_dot, w_dot),
@@ -80,6 +95,8 @@ enum gvf_law_status gvf_fixedwing_law(const struct gvf_field *field, const struc
     dx += field->jac[0][j] * xi_dot[j];
     dy += field->jac[1][j] * xi_dot[j];
   }
+  dx *= k;
+  dy *= k;
   float course_rate_ff = (hy * dx - hx * dy) / h2;
 
   float course_desired = atan2f(hx, hy);
@@ -88,7 +105,7 @@ enum gvf_law_status gvf_fixedwing_law(const struct gvf_field *field, const struc
   out->heading_rate = course_rate_ff - gains->k_psi * out->course_error;
 
   /* Climb so that the 3D velocity follows X: z_dot = k_climb V_g X_z / ||X_xy||. */
-  float climb = gains->k_climb * in->ground_speed * X[2] / h_norm;
+  float climb = gains->k_climb * in->ground_speed * (k * X[2]) / h_norm;
   /* Coordinated turn: tan(phi) = omega V_g / (g cos theta). */
   float roll = gains->k_roll *
                atanf(out->heading_rate * in->ground_speed / (GVF_LAW_GRAVITY * cosf(in->pitch)));

@@ -115,13 +115,15 @@ static float dist2_to(const float p[3], const float f[3])
 static float distance_to(const float p[3], const float f[3])
 {
   float dx = p[0] - f[0], dy = p[1] - f[1], dz = p[2] - f[2];
+  /* fmaxf skips a NaN: the sum below does not. */
   float m = fmaxf(fabsf(dx), fmaxf(fabsf(dy), fabsf(dz)));
-  if (!(m > 0.0f) || !isfinite(dx + dy + dz)) {
+  if (!(m > 0.0f) || !isfinite(m) || isnan(dx + dy + dz)) {
     return sqrtf(dx * dx + dy * dy + dz * dz);
   }
-  dx /= m;
-  dy /= m;
-  dz /= m;
+  const float r = 1.0f / m;
+  dx *= r;
+  dy *= r;
+  dz *= r;
   return m * sqrtf(dx * dx + dy * dy + dz * dz);
 }
 
@@ -340,7 +342,7 @@ static uint32_t advance_w(const struct gvf_field *field, const struct gvf_curve_
       flags |= GVF_NORMALIZED_FLAG_SINGULAR;
       step_ok = false;
     } else if (st == GVF_STEP_INVALID) {
-      flags |= GVF_NORMALIZED_FLAG_OUTPUT_INVALID;
+      flags |= GVF_NORMALIZED_FLAG_W_STEP_INVALID;
       step_ok = false;
     }
     /* d(w_g)/dt of the unit-speed path g(beta w_g): |beta| dw_g = |Delta s|. */
@@ -355,10 +357,12 @@ static uint32_t advance_w(const struct gvf_field *field, const struct gvf_curve_
   if (step_ok && isfinite(dw)) {
     gvf_normalized_run_state.w = gvf_coord_add_float(gvf_normalized_run_state.w, dw);
     gvf_normalized_telemetry.w_dot = dw / dt;
-  } else if (step_ok) {
-    /* E.g. P-GVF's chi_w overflowing once its guiding point has run away: w is held, so the
-     * law's feed-forward must not see a rate either. */
-    flags |= GVF_NORMALIZED_FLAG_OUTPUT_INVALID;
+  } else {
+    if (step_ok) {
+      /* E.g. P-GVF's chi_w overflowing once its guiding point has run away. */
+      flags |= GVF_NORMALIZED_FLAG_W_STEP_INVALID;
+    }
+    /* w is held: the law's feed-forward must not see it move. */
     in->w_dot = 0.0f;
   }
   return flags;

@@ -130,10 +130,11 @@ enum gvf_normalized_status_flag {
   GVF_NORMALIZED_FLAG_FOLDBACK        = 1u << 6,  /**< step adaptation in the fold-back regime */
   GVF_NORMALIZED_FLAG_TRAJ_INVALID    = 1u << 7,  /**< no trajectory, or its evaluation is not finite */
   GVF_NORMALIZED_FLAG_FIELD_VERTICAL  = 1u << 8,  /**< horizontal field ~ 0: course undefined */
-  GVF_NORMALIZED_FLAG_OUTPUT_INVALID  = 1u << 9,  /**< a computed command or w step was not finite: held */
+  GVF_NORMALIZED_FLAG_OUTPUT_INVALID  = 1u << 9,  /**< a computed command was not finite: held */
   GVF_NORMALIZED_FLAG_ROLL_SATURATED  = 1u << 10, /**< roll setpoint clipped to roll_max */
   GVF_NORMALIZED_FLAG_CLIMB_SATURATED = 1u << 11, /**< climb setpoint clipped to climb_max */
-  GVF_NORMALIZED_FLAG_INACTIVE        = 1u << 12  /**< no helper call for GVF_NORMALIZED_ACTIVE_TIMEOUT: w held, no setpoint written */
+  GVF_NORMALIZED_FLAG_INACTIVE        = 1u << 12, /**< no helper call for GVF_NORMALIZED_ACTIVE_TIMEOUT: w held, no setpoint written */
+  GVF_NORMALIZED_FLAG_W_STEP_INVALID  = 1u << 13  /**< the step of w was not finite: w held, the law flies the field of that w */
 };
 
 struct gvf_normalized_settings {
