@@ -5,7 +5,7 @@
 #    converged (mean ||phi|| over the last 20 s below 3 m, the paper's 1.2 m asymptote
 #    plus margin for a run this short);
 #  - one aircraft over udpm (no bridge): same checks, and all threads of the launcher and
-#    of its autopilot kept to one and the same CPU;
+#    of its autopilot kept to one and the same CPU (with --no-cpu-pin: the test's own CPUs);
 #  - one aircraft in one process (memq://): same checks, and the same N-GVF result;
 #  - Ctrl-C: exit 130, log complete up to the interruption, no autopilot left behind;
 #  - an autopilot killed mid-run: exit 1 naming it;
@@ -63,21 +63,35 @@ awk -v m="$m2" 'BEGIN { exit !(m < 3.0) }' || fail "N-GVF did not converge over 
 
 # --- one aircraft over udpm keeps to one CPU: every thread of the launcher and of its
 # autopilot allowed on the same single CPU (the lockstep runs them in turn; a round trip
-# between two CPUs halves the speed, see sitl_run.c) ---
-"$sitl" tests/sitl/data/short_drifting_ellipse_one.xml --out "$dir/cpu" --duration 100000 \
-  --lcm-url "udpm://239.255.76.67:$((port + 12))?ttl=0" 2>"$dir/cpu.err" &
-pid=$!
-sleep 1
+# between two CPUs halves the speed, see sitl_run.c); --no-cpu-pin leaves them the test's own
+# CPUs ---
 cpus_of() { for t in /proc/"$1"/task/*; do awk '/^Cpus_allowed_list/ { print $2 }' "$t/status"; done; }
-ap=$(pgrep -P $pid -f gvf_autopilot)
-allowed=$( { cpus_of $pid; cpus_of "$ap"; } | sort -u)
-nthreads=$( { cpus_of $pid; cpus_of "$ap"; } | wc -l)
-kill -INT $pid
-wait $pid
-[ -n "$ap" ] || { cat "$dir/cpu.err"; fail "no autopilot child found"; }
-[ "$nthreads" -ge 4 ] || fail "expected the launcher's and the autopilot's LCM threads, got $nthreads"
-echo "$allowed" | grep -qxE '[0-9]+' \
-  || fail "one-aircraft udpm run not on one CPU: allowed CPUs $(echo $allowed)"
+# Starts a long one-aircraft udpm run with the given options; once the launcher and its
+# autopilot have their LCM threads (up to 10 s), prints the distinct CPU lists of all their
+# threads and the thread count, then interrupts it.
+cpu_lists() {
+  "$sitl" tests/sitl/data/short_drifting_ellipse_one.xml --out "$dir/cpu" --duration 100000 \
+    --lcm-url "udpm://239.255.76.67:$((port + 12))?ttl=0" "$@" 2>"$dir/cpu.err" &
+  local pid=$! ap="" n=0
+  for _ in $(seq 100); do
+    ap=$(pgrep -P $pid -f gvf_autopilot)
+    [ -n "$ap" ] && n=$( { cpus_of $pid; cpus_of "$ap"; } | wc -l) && [ "$n" -ge 4 ] && break
+    sleep 0.1
+  done
+  [ -n "$ap" ] && { cpus_of $pid; cpus_of "$ap"; } | sort -u | tr '\n' ' '
+  echo "threads=$n"
+  kill -INT $pid
+  wait $pid
+}
+pinned=$(cpu_lists)
+echo "one aircraft over udpm: $pinned"
+case "$pinned" in *threads=[0-3]) cat "$dir/cpu.err"; fail "expected the launcher's and the autopilot's LCM threads: $pinned";; esac
+echo "${pinned% threads=*}" | grep -qxE '[0-9]+' \
+  || fail "one-aircraft udpm run not on one CPU: allowed CPUs ${pinned% threads=*}"
+own=$(awk '/^Cpus_allowed_list/ { print $2 }' /proc/$$/status)
+free=$(cpu_lists --no-cpu-pin)
+echo "same with --no-cpu-pin: $free"
+[ "${free% threads=*}" = "$own" ] || fail "--no-cpu-pin: allowed CPUs ${free% threads=*}, expected $own"
 
 # --- one aircraft in one process, memq ---
 "$sitl" tests/sitl/data/short_drifting_ellipse_one.xml --out "$dir/memq" --lcm-url memq:// \

@@ -32,8 +32,9 @@ void sitl_cli_usage(FILE *out)
     "                            on PORT + k (default udpm://239.255.76.67:<port>?ttl=0 with a\n"
     "                            port derived from the process id, so runs do not cross-talk);\n"
     "                            memq:// flies a single aircraft in this process; a single\n"
-    "                            aircraft over udpm keeps gvf_sitl and its autopilot on one\n"
-    "                            CPU (the lockstep runs them in turn)\n"
+    "                            aircraft over udpm keeps gvf_sitl and its autopilot on the\n"
+    "                            CPU it started on (the lockstep runs them in turn)\n"
+    "  --no-cpu-pin              leave that run's CPU to the scheduler\n"
     "  --progress / --no-progress  progress line: on a terminal \\r-updated 4 times a second;\n"
     "                            otherwise a line every 10 s, or every second with --progress;\n"
     "                            --no-progress: none\n"
@@ -85,6 +86,8 @@ int sitl_cli_parse(int argc, char **argv, struct sitl_options *o, char *err, siz
       o->reverse = 1;
     } else if (strcmp(arg, "--no-log") == 0) {
       o->no_log = 1;
+    } else if (strcmp(arg, "--no-cpu-pin") == 0) {
+      o->no_cpu_pin = 1;
     } else if (strcmp(arg, "--progress") == 0) {
       o->progress = SITL_PROGRESS_ON;
     } else if (strcmp(arg, "--no-progress") == 0) {

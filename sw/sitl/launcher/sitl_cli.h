@@ -24,6 +24,7 @@ struct sitl_options {
   char lcm_url[256];                  /**< "" = udpm on a port unique to the run */
   int reverse;                        /**< negate every beta (travel the paths backwards) */
   int no_log;                         /**< run without the logger (benchmarks only) */
+  int no_cpu_pin;                     /**< leave a one-aircraft udpm run to the scheduler */
   enum sitl_progress_mode progress;
   int help;
 };

@@ -256,12 +256,15 @@ static void set_outcome(struct sitl_run_result *res, int status, const char *out
  * BENCHMARKS.md, SITL). So the process keeps to the CPU it runs on, the one the kernel
  * picked as the least loaded at exec: this thread now, LCM's receive thread (started later,
  * by the first subscription) and the autopilot (through fork and exec) by inheriting the
- * mask. For the rest of the process, which runs one experiment. Best effort: a refusal
- * costs only speed. */
+ * mask. For the rest of the process, which runs one experiment; the CPU is one of those a
+ * taskset mask allowed, and --no-cpu-pin leaves it all to the scheduler (on a machine whose
+ * other work would share that CPU). Best effort: a refusal costs only speed. */
 static void keep_to_one_cpu(void)
 {
   int cpu = sched_getcpu();
-  if (cpu < 0) return;
+  if (cpu < 0) {
+    return;
+  }
   cpu_set_t one;
   CPU_ZERO(&one);
   CPU_SET(cpu, &one);
@@ -437,7 +440,7 @@ int sitl_run(const struct sitl_experiment *exp, const struct sitl_options *opts,
    * aircraft); a single aircraft needs no bridge: the instance is its udpm bus itself (two
    * thread hand-offs fewer per message), or memq:// with the autopilot in this process. */
   const int direct_udpm = !in_process && exp->n_aircraft == 1;
-  if (direct_udpm) keep_to_one_cpu();
+  if (direct_udpm && !opts->no_cpu_pin) keep_to_one_cpu();
   lcm_t *lcm = direct_udpm ? sim_link_open(res->lcm_url, err, sizeof err) : lcm_create("memq://");
   if (lcm == NULL) {
     set_outcome(res, 1, "LCM error");
