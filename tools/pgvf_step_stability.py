@@ -1,19 +1,21 @@
 #!/usr/bin/env python3
-"""Where P-GVF's virtual step turns unstable on the drifting ellipse, predicted and logged.
+"""Where P-GVF's virtual step turns unstable, predicted from the gains and seen in the log.
 
 SPEC §2's explicit step w += dt V_g chi_w / ||chi_p,xy||, with the aircraft near the path,
-linearises around its rest point to w_err *= 1 - G, G = V_g dt k |beta| ||f'(beta w)|| / L
-(tests/guidance/test_module.cpp, PgvfVirtualStepTurnsUnstableWhereItsGainPassesTwo). On the
-drifting ellipse ||f'|| grows with |u|, so G reaches 2 at a w that the gains predict. For each
-P-GVF aircraft on that path this prints where G, evaluated along the log (its w, its ground
-speed at the time), first reaches 2, and where the log shows the oscillation start (w_dot
-changing sign 8 periods in a row while growing 4-fold).
+linearises around its rest point to w_err *= 1 - G with
+G = V_g dt |beta| f'^T K f' / (L ||f'_xy||), i.e. V_g dt k |beta| ||f'|| / L for K = k I and a
+horizontal path (tests/guidance/test_module.cpp, PgvfVirtualStepTurnsUnstableWhereItsGainPassesTwo).
+Past G = 2 every step overshoots by more than it corrects. On the drifting ellipse ||f'|| grows
+with |u|, so G reaches 2 at a w that the gains predict; on the Lissajous ||f'|| is bounded and
+G may or may not reach 2. For each P-GVF aircraft on either path this prints where G, evaluated
+along the log (its w, its ground speed at the time), first reaches 2, its maximum and the share
+of periods at G >= 2, where the log shows the oscillation start (w_dot changing sign 8 periods
+in a row while growing 4-fold), and the longest run of periods with w_dot changing sign.
 
     tools/pgvf_step_stability.py out/experiments/drifting_ellipse
 """
 import argparse
 import json
-import math
 import os
 import sys
 
@@ -22,29 +24,35 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sitl_log  # noqa: E402
 
-GVF_TRAJ_DRIFTING_ELLIPSE = 4   # enum gvf_normalized_trajectory_id
+# enum gvf_normalized_trajectory_id
+GVF_TRAJ_LISSAJOUS_3D = 2
+GVF_TRAJ_DRIFTING_ELLIPSE = 4
 ONSET_PERIODS = 8
 ONSET_GROWTH = 4.0
 
 
-def drifting_ellipse_speed(params, u):
-    """||f'(u)|| of f(u) = (ax u cos(2 pi f u) + vx u, ay u sin(2 pi f u), 0) (SPEC §6)."""
-    ax, ay, vx, freq = params[:4]
-    c, s = math.cos(2 * math.pi * freq * u), math.sin(2 * math.pi * freq * u)
-    om = 2 * math.pi * freq
-    return math.hypot(ax * c - ax * u * om * s + vx, ay * s + ay * u * om * c)
-
-
-def gain_crossing(params, beta, L, k, dt, w, ground_speed):
-    """Index of the first sample where G = V_g dt k |beta| ||f'(beta w)|| / L reaches 2."""
-    for i in range(len(w)):
-        g = ground_speed[i] * dt * k * abs(beta) * drifting_ellipse_speed(params, beta * w[i]) / L
-        if g >= 2.0:
-            return i
+def path_derivative(trajectory, params, u):
+    """f'(u), shape (3, len(u)), of the paths of SPEC §6; None for any other trajectory."""
+    if trajectory == GVF_TRAJ_DRIFTING_ELLIPSE:
+        # f(u) = (ax u cos(2 pi f u) + vx u, ay u sin(2 pi f u), 0)
+        ax, ay, vx, freq = params[:4]
+        om = 2 * np.pi * freq
+        c, s = np.cos(om * u), np.sin(om * u)
+        return np.array([ax * c - ax * u * om * s + vx, ay * s + ay * u * om * c, 0.0 * u])
+    if trajectory == GVF_TRAJ_LISSAJOUS_3D:
+        # f_i(u) = a_i sin(omega_i u + phase_i), parameters a[3], omega[3], phase[3]
+        a, om, ph = (np.asarray(params[i:i + 3], dtype=float)[:, None] for i in (0, 3, 6))
+        return a * om * np.cos(om * u + ph)
     return None
 
 
-def observed_onset(t, w, w_dot):
+def step_gain(d1, k, beta, L, dt, ground_speed):
+    """G of the module's explicit P-GVF step along the log (see the module docstring)."""
+    kff = k[0] * d1[0] ** 2 + k[1] * d1[1] ** 2 + k[2] * d1[2] ** 2
+    return ground_speed * dt * abs(beta) * kff / (L * np.hypot(d1[0], d1[1]))
+
+
+def observed_onset(w_dot):
     """Index of the first run of ONSET_PERIODS sign changes of w_dot growing ONSET_GROWTH-fold."""
     for i in range(len(w_dot) - ONSET_PERIODS):
         seq = w_dot[i:i + ONSET_PERIODS]
@@ -53,10 +61,19 @@ def observed_onset(t, w, w_dot):
     return None
 
 
+def longest_alternation(w_dot):
+    """Longest run of consecutive periods whose w_dot changes sign."""
+    best = run = 0
+    for flips in w_dot[1:] * w_dot[:-1] < 0:
+        run = run + 1 if flips else 0
+        best = max(best, run)
+    return best
+
+
 def analyse(run_dir):
-    """One dict per P-GVF aircraft on the drifting ellipse: id, gains, period, w_predicted and
-    t_predicted where G first reaches 2, and w_onset, t_onset, phi_onset where the oscillation
-    starts (None where there is none)."""
+    """One dict per P-GVF aircraft on a path of SPEC §6: id, path, gains, period; w_predicted and
+    t_predicted where G first reaches 2, g_max, share_g2 (periods at G >= 2); w_onset, t_onset,
+    phi_onset where the oscillation starts; longest_alternation (None where there is none)."""
     with open(os.path.join(run_dir, "run.json")) as f:
         run = json.load(f)
     log = sitl_log.read_log(os.path.join(run_dir, "run.lcm"),
@@ -69,24 +86,37 @@ def analyse(run_dir):
         if ac["method"] != "pgvf" or channel not in log.rows:
             continue
         tel = log.columns(channel)
-        guided = tel["trajectory"] == GVF_TRAJ_DRIFTING_ELLIPSE
+        guided = tel["trajectory"] >= 0   # the module telemetry says -1 before the path
         if not np.any(guided):
             continue
+        trajectory = int(tel["trajectory"][guided][0])
+        params = [tel[f"traj_params_{i}"][guided][0] for i in range(9)]
         t = tel["utime"][guided] / 1e6
         w, w_dot = tel["w"][guided], tel["w_dot"][guided]
-        params = [tel[f"traj_params_{i}"][guided][0] for i in range(4)]
-        r = {"id": ac["id"], "beta": float(tel["beta"][guided][0]),
-             "L": float(tel["L"][guided][0]), "k": float(tel["k_0"][guided][0]),
-             "dt": float(np.median(np.diff(t)))}
+        beta, L = float(tel["beta"][guided][0]), float(tel["L"][guided][0])
+        k = [float(tel[f"k_{i}"][guided][0]) for i in range(3)]
+        d1 = path_derivative(trajectory, params, beta * w)
+        if d1 is None:
+            continue
+        dt = float(np.median(np.diff(t)))
         state = log.columns(f"SIM_STATE_{ac['id']}")
         speed = np.interp(t, state["utime"] / 1e6, np.hypot(state["vel_enu_0"], state["vel_enu_1"]))
-        j = gain_crossing(params, r["beta"], r["L"], r["k"], r["dt"], w, speed)
+        with np.errstate(all="ignore"):   # a runaway w overflows f' (inf, NaN): not G >= 2
+            g = step_gain(d1, k, beta, L, dt, speed)
+        r = {"id": ac["id"], "path": "drifting ellipse" if trajectory == GVF_TRAJ_DRIFTING_ELLIPSE
+             else "Lissajous", "beta": beta, "L": L, "k": k[0], "dt": dt}
+        finite = np.isfinite(g)
+        r["g_max"] = float(np.max(g[finite])) if np.any(finite) else None
+        r["share_g2"] = float(np.mean(g[finite] >= 2.0)) if np.any(finite) else None
+        crossing = np.flatnonzero(finite & (g >= 2.0))
+        j = int(crossing[0]) if crossing.size else None
         r["w_predicted"] = None if j is None else float(w[j])
         r["t_predicted"] = None if j is None else float(t[j])
-        i = observed_onset(t, w, w_dot)
+        i = observed_onset(w_dot)
         r["w_onset"] = None if i is None else float(w[i])
         r["t_onset"] = None if i is None else float(t[i])
         r["phi_onset"] = None if i is None else float(tel["phi_norm"][guided][i])
+        r["longest_alternation"] = longest_alternation(w_dot)
         results.append(r)
     return results
 
@@ -102,10 +132,12 @@ def main(argv=None):
         seen = ("none in the log" if r["w_onset"] is None else
                 f"w = {r['w_onset']:.1f} at t = {r['t_onset']:.1f} s "
                 f"(||phi|| {r['phi_onset']:.2f} m)")
-        print(f"AC {r['id']}: beta {r['beta']:g}, L {r['L']:g}, k {r['k']:g}, dt {r['dt']:g} s: "
-              f"{pred}; oscillation onset {seen}")
+        print(f"AC {r['id']} ({r['path']}): beta {r['beta']:g}, L {r['L']:g}, k {r['k']:g}, "
+              f"dt {r['dt']:g} s: {pred} (max G {r['g_max']:.2f}, {100 * r['share_g2']:.1f} % of "
+              f"periods at G >= 2); oscillation onset {seen}; longest run of w_dot sign changes "
+              f"{r['longest_alternation']} periods")
     if not results:
-        print("pgvf_step_stability: no P-GVF aircraft on the drifting ellipse in this run",
+        print("pgvf_step_stability: no P-GVF aircraft on a path it knows in this run",
               file=sys.stderr)
         return 1
     return 0
