@@ -65,23 +65,28 @@ static float field_scale(const float chi[4])
   return m > GVF_LAW_SCALE_ABOVE && isfinite(m) ? 1.0f / m : 1.0f;
 }
 
-bool gvf_law_field_is_vertical(const float chi[4])
+/* The vertical-field test on chi scaled by k = field_scale(chi), computed once by the caller. */
+static bool vertical_at_scale(const float chi[4], float k)
 {
-  const float k = field_scale(chi);
   float hx = k * chi[0], hy = k * chi[1], vz = k * chi[2];
   float h2 = hx * hx + hy * hy;
   float p2 = h2 + vz * vz;
   return !(h2 > GVF_LAW_MIN_HORIZONTAL_FRACTION * GVF_LAW_MIN_HORIZONTAL_FRACTION * p2);
 }
 
+bool gvf_law_field_is_vertical(const float chi[4])
+{
+  return vertical_at_scale(chi, field_scale(chi));
+}
+
 enum gvf_law_status gvf_fixedwing_law(const struct gvf_field *field, const struct gvf_law_input *in,
                                       const struct gvf_law_gains *gains, struct gvf_law_output *out)
 {
   const float *X = field->chi;
-  if (gvf_law_field_is_vertical(X)) {
+  const float k = field_scale(X);
+  if (vertical_at_scale(X, k)) {
     return isfinite(X[0] + X[1] + X[2] + X[3]) ? GVF_LAW_FIELD_VERTICAL : GVF_LAW_INVALID;
   }
-  const float k = field_scale(X);
   float hx = k * X[0], hy = k * X[1];
   float h2 = hx * hx + hy * hy;
   float h_norm = sqrtf(h2);
